@@ -1,0 +1,783 @@
+/*---------------------------------------------------------------------------*\
+  picinFoam: full-particle PIC/FLIP for coastal engineering on OpenFOAM
+  Copyright (C) 2026 picinFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of picinFoam, distributed under the terms of the GNU
+    General Public License, version 3 or (at your option) any later version.
+
+Application
+    Test-uniformGrid
+
+Description
+    Checks Foam::uniformGrid on the mesh of a case:
+      - the grid box (origin, spacing, counts) against the mesh bounds;
+      - 2D/3D detection and the empty direction, against the mesh's own
+        solutionD() and against the value given with -emptyDir;
+      - cell label -> (i,j,k) -> index -> cell label round trips and cell
+        centres and volumes;
+      - for every solved direction: face label -> structured index ->
+        (i,j,k) -> face label round trips, face centres and areas, the
+        owner/neighbour of each face against the structured cells on either
+        side, and the counts of mapped faces;
+      - findCell on random points (OpenFOAM's Random, fixed seed) against
+        fvMesh::findCell.
+    With -benchmark, both findCell methods are timed on the same points and
+    their speed ratio is printed (lines starting with "benchmark:").
+
+    One line per check is printed, starting with "PASS: " or "FAIL: ".
+    The exit code is 1 when a check failed, or when uniformGrid refused the
+    mesh (its FatalError message is printed first).
+
+Usage
+    Test-uniformGrid [-emptyDir x|y|z|none] [-nPoints N] [-seed N]
+        [-benchmark [-benchTime s] [-repeat N]]
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "Time.H"
+#include "fvMesh.H"
+#include "volMesh.H"
+#include "columnFvMesh.H"
+#include "emptyPolyPatch.H"
+#include "Random.H"
+#include "cpuTime.H"
+#include "clockTime.H"
+#include "OStringStream.H"
+#include "bitSet.H"
+#include "treeDataCell.H"
+#include "indexedOctree.H"
+#include "uniformGrid.H"
+
+using namespace Foam;
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+label nPass = 0;
+label nFail = 0;
+
+const char* dirNames[3] = {"x", "y", "z"};
+
+//- Print one PASS/FAIL line and count it
+bool check(const bool ok, const std::string& what)
+{
+    Info<< (ok ? "PASS: " : "FAIL: ") << what.c_str() << endl;
+    ++(ok ? nPass : nFail);
+    return ok;
+}
+
+
+//- Print the summary and end the run: exit code 1 if a check failed.
+//  The code must be set here: in OpenFOAM v1912 the destructor of argList
+//  (its ParRunControl) ends every run with UPstream::exit(0), whatever main
+//  returns.
+int finish()
+{
+    Info<< nl << nPass << " passed, " << nFail << " failed" << nl
+        << "End" << nl << endl;
+
+    if (nFail)
+    {
+        UPstream::exit(1);
+    }
+    return 0;
+}
+
+
+//- Largest component of |a - b|, in units of h (per component)
+scalar errInH(const vector& a, const vector& b, const vector& h)
+{
+    return cmptMax(cmptDivide(cmptMag(a - b), h));
+}
+
+
+//- Unit vector of a direction as labelVector
+labelVector unitIJK(const direction d)
+{
+    labelVector e(Zero);
+    e[d] = 1;
+    return e;
+}
+
+
+//- Is p within tol*h of a grid plane of a solved direction?
+bool nearGridPlane(const uniformGrid& grid, const point& p, const scalar tol)
+{
+    const point o(grid.localOrigin());
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (!grid.solved(d)) continue;
+        const scalar s = (p[d] - o[d])*grid.rSpacing()[d];
+        if (mag(s - std::round(s)) < tol)
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+
+//- Lookups by fvMesh::findCell (octree of cells, tet decomposition)
+struct meshLookup
+{
+    const fvMesh& mesh;
+    label operator()(const point& p) const { return mesh.findCell(p); }
+};
+
+
+//- Lookups by uniformGrid::findCell
+struct gridLookup
+{
+    const uniformGrid& grid;
+    label operator()(const point& p) const { return grid.findCell(p); }
+};
+
+
+//- Time repeated loops of lookups over all points: at least minLoops loops
+//  and at least minTime seconds of CPU time
+template<class Lookup>
+void timeLookups
+(
+    const Lookup& lookup,
+    const pointField& pts,
+    const label minLoops,
+    const scalar minTime,
+    label& nLoops,
+    double& cpuSeconds,
+    double& wallSeconds,
+    label& checksum
+)
+{
+    nLoops = 0;
+    checksum = 0;
+    cpuTime cpu;
+    clockTime wall;
+    do
+    {
+        label sum = 0;
+        forAll(pts, i)
+        {
+            sum += lookup(pts[i]);
+        }
+        checksum = sum;
+        ++nLoops;
+    }
+    while (nLoops < minLoops || cpu.elapsedCpuTime() < minTime);
+
+    cpuSeconds = cpu.elapsedCpuTime();
+    wallSeconds = wall.elapsedTime();
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Main Program  * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Check uniformGrid addressing and findCell on the mesh of a case"
+    );
+    argList::noParallel();
+    argList::noFunctionObjects();
+
+    argList::addOption
+    (
+        "emptyDir",
+        "x|y|z|none",
+        "Expected empty direction of a 2D mesh, none for 3D"
+    );
+    argList::addOption
+    (
+        "nPoints",
+        "N",
+        "Number of random points for findCell (default 100000)"
+    );
+    argList::addOption
+    (
+        "seed",
+        "N",
+        "Seed of the random points (default 1234)"
+    );
+    argList::addOption
+    (
+        "tol",
+        "scalar",
+        "Tolerance on positions, relative to the cell size (default 1e-9)"
+    );
+    argList::addBoolOption
+    (
+        "benchmark",
+        "Time uniformGrid::findCell against fvMesh::findCell"
+    );
+    argList::addOption
+    (
+        "benchTime",
+        "s",
+        "Benchmark: minimum CPU seconds per method (default 1)"
+    );
+    argList::addOption
+    (
+        "repeat",
+        "N",
+        "Benchmark: minimum number of loops over the points (default 3)"
+    );
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    const label nPoints = args.getOrDefault<label>("nPoints", 100000);
+    const label seed = args.getOrDefault<label>("seed", 1234);
+    const scalar tol = args.getOrDefault<scalar>("tol", 1e-9);
+
+    // Construct; a refusal is reported, not a crash
+    autoPtr<uniformGrid> gridPtr;
+    {
+        const bool prevThrow = FatalError.throwExceptions();
+        try
+        {
+            gridPtr.reset(new uniformGrid(mesh));
+        }
+        catch (const Foam::error& err)
+        {
+            Info<< nl << "uniformGrid refused the mesh:" << nl
+                << err << nl << endl;
+        }
+        FatalError.throwExceptions(prevThrow);
+    }
+    if (!check(gridPtr.valid(), "construct uniformGrid"))
+    {
+        return finish();
+    }
+    const uniformGrid& grid = *gridPtr;
+
+    const vector& h = grid.spacing();
+    const labelVector& n = grid.n();
+    const boundBox& bb = mesh.bounds();
+
+    Info<< nl << "Mesh: " << mesh.nCells() << " cells, " << mesh.nFaces()
+        << " faces, bounds " << bb << nl
+        << "Grid: origin " << grid.origin() << " spacing " << h
+        << " cells " << grid.globalN() << " (local " << n << " at "
+        << grid.offset() << "), " << grid.nDim() << "D, empty direction "
+        << (grid.emptyDir() < 0 ? "none" : dirNames[grid.emptyDir()])
+        << nl << endl;
+
+
+    // Grid box ----------------------------------------------------------------
+    {
+        OStringStream os;
+        const scalar eMin = errInH(grid.origin(), bb.min(), h);
+        const point hi(grid.origin() + cmptMultiply(vector(grid.globalN()), h));
+        const scalar eMax = errInH(hi, bb.max(), h);
+        const bool ok =
+            eMin < tol && eMax < tol
+         && grid.globalN() == n
+         && grid.offset() == labelVector::zero
+         && errInH(grid.localOrigin(), grid.origin(), h) < tol;
+        os  << "grid box matches mesh bounds (origin " << grid.origin()
+            << " spacing " << h << " cells " << grid.globalN()
+            << ", errors " << eMin << " " << eMax << " h)";
+        check(ok, os.str());
+    }
+
+
+    // 2D/3D and empty direction -----------------------------------------------
+    {
+        const Vector<label>& solD = mesh.solutionD();
+        bool ok = true;
+        label nSolved = 0;
+        for (direction d = 0; d < 3; ++d)
+        {
+            ok = ok && (grid.solved(d) == (solD[d] == 1));
+            if (solD[d] == 1) ++nSolved;
+        }
+        ok = ok && grid.nDim() == nSolved;
+        if (grid.emptyDir() >= 0)
+        {
+            ok = ok && !grid.solved(grid.emptyDir()) && n[grid.emptyDir()] == 1;
+        }
+        OStringStream os;
+        os  << "solved directions " << grid.nDim() << "D agree with"
+            << " mesh.solutionD() " << solD;
+        check(ok, os.str());
+    }
+
+    if (args.found("emptyDir"))
+    {
+        const word expected(args.get<word>("emptyDir"));
+        label expDir = -2;
+        if (expected == "none") expDir = -1;
+        else if (expected == "x") expDir = 0;
+        else if (expected == "y") expDir = 1;
+        else if (expected == "z") expDir = 2;
+        else
+        {
+            FatalErrorInFunction
+                << "-emptyDir " << expected << ": expected x, y, z or none"
+                << exit(FatalError);
+        }
+        const word found
+        (
+            grid.emptyDir() < 0 ? word("none") : word(dirNames[grid.emptyDir()])
+        );
+        OStringStream os;
+        os  << "empty direction " << found << " (expected " << expected
+            << "), " << grid.nDim() << "D (expected "
+            << (expDir < 0 ? 3 : 2) << "D)";
+        check
+        (
+            grid.emptyDir() == expDir && grid.nDim() == (expDir < 0 ? 3 : 2),
+            os.str()
+        );
+    }
+
+
+    // Cells ---------------------------------------------------------------------
+    {
+        const vectorField& C = mesh.cellCentres();
+        const scalarField& V = mesh.V();
+
+        label nBad = 0;
+        label firstBad = -1;
+        scalar maxErrC = 0;
+        scalar maxErrV = 0;
+        forAll(C, celli)
+        {
+            const label idx = grid.cellIndex(celli);
+            const labelVector c(grid.cellIJK(celli));
+            const bool ok =
+                idx >= 0 && idx < grid.nIndex()
+             && grid.inBox(c)
+             && grid.index(c) == idx
+             && grid.index(c.x(), c.y(), c.z()) == idx
+             && grid.ijk(idx) == c
+             && grid.cellLabel(idx) == celli
+             && grid.cellLabel(c) == celli
+             && grid.whichIJK(C[celli]) == c;
+            if (!ok)
+            {
+                if (firstBad < 0) firstBad = celli;
+                ++nBad;
+            }
+            maxErrC = max(maxErrC, errInH(grid.cellCentre(c), C[celli], h));
+            maxErrV = max
+            (
+                maxErrV,
+                mag(V[celli] - grid.cellVolume())/grid.cellVolume()
+            );
+        }
+        {
+            OStringStream os;
+            os  << "cell label -> ijk -> index -> cell label round trip ("
+                << mesh.nCells() << " cells, " << nBad << " bad";
+            if (firstBad >= 0) os << ", first " << firstBad;
+            os  << ")";
+            check(nBad == 0, os.str());
+        }
+        {
+            OStringStream os;
+            os  << "cell centres from ijk equal mesh C (max error "
+                << maxErrC << " h, tolerance " << tol << " h)";
+            check(maxErrC <= tol, os.str());
+        }
+        {
+            OStringStream os;
+            os  << "cell volumes equal h.x h.y h.z (max relative error "
+                << maxErrV << ")";
+            check(maxErrV <= tol, os.str());
+        }
+
+        // The structured map holds exactly the mesh cells
+        label nMapped = 0;
+        label nBadMap = 0;
+        for (label idx = 0; idx < grid.nIndex(); ++idx)
+        {
+            const label celli = grid.cellLabel(idx);
+            if (celli < 0) continue;
+            ++nMapped;
+            if
+            (
+                celli >= mesh.nCells()
+             || grid.cellIndex(celli) != idx
+             || grid.index(grid.ijk(idx)) != idx
+            )
+            {
+                ++nBadMap;
+            }
+        }
+        OStringStream os;
+        os  << "structured cell map: " << nMapped << " of " << grid.nIndex()
+            << " indices hold a cell, " << mesh.nCells() << " cells in mesh, "
+            << nBadMap << " bad";
+        check
+        (
+            nMapped == mesh.nCells()
+         && nBadMap == 0
+         && grid.cellLabels().size() == grid.nIndex(),
+            os.str()
+        );
+    }
+
+
+    // Faces ---------------------------------------------------------------------
+    {
+        const vectorField& Cf = mesh.faceCentres();
+        const vectorField& Sf = mesh.faceAreas();
+        const labelList& own = mesh.faceOwner();
+        const labelList& nei = mesh.faceNeighbour();
+        const polyBoundaryMesh& pbm = mesh.boundaryMesh();
+
+        // Faces of empty patches
+        bitSet isEmptyFace(mesh.nFaces());
+        label nEmptyFaces = 0;
+        forAll(pbm, patchi)
+        {
+            const polyPatch& pp = pbm[patchi];
+            if (isA<emptyPolyPatch>(pp))
+            {
+                forAll(pp, i)
+                {
+                    isEmptyFace.set(pp.start() + i);
+                }
+                nEmptyFaces += pp.size();
+            }
+        }
+
+        // Faces normal to each direction, by their area vectors
+        labelVector nNormal(Zero);
+        forAll(Sf, facei)
+        {
+            if (!isEmptyFace[facei])
+            {
+                nNormal[findMax(cmptMag(Sf[facei]))]++;
+            }
+        }
+
+        label nBadDir = 0;
+        forAll(Sf, facei)
+        {
+            const label d = grid.faceDir(facei);
+            if (isEmptyFace[facei] ? d != -1 : (d < 0 || !grid.solved(d)))
+            {
+                ++nBadDir;
+            }
+        }
+        {
+            OStringStream os;
+            os  << "face directions: -1 exactly on the " << nEmptyFaces
+                << " empty-patch faces, a solved direction elsewhere ("
+                << nBadDir << " bad)";
+            check(nBadDir == 0, os.str());
+        }
+
+        label nMappedAll = 0;
+        for (direction d = 0; d < 3; ++d)
+        {
+            if (!grid.solved(d))
+            {
+                check
+                (
+                    grid.faceLabels(d).empty(),
+                    std::string("no structured faces normal to the empty ")
+                  + "direction " + dirNames[d]
+                );
+                continue;
+            }
+
+            const labelVector ed(unitIJK(d));
+            const scalar faceArea = grid.cellVolume()/h[d];
+            const labelList& faceLabels = grid.faceLabels(d);
+
+            // Mesh face -> structured face -> mesh face
+            label nFacesD = 0;
+            label nBadTrip = 0;
+            label nBadCells = 0;
+            label nBadArea = 0;
+            label firstBad = -1;
+            scalar maxErrCf = 0;
+            forAll(Cf, facei)
+            {
+                if (grid.faceDir(facei) != label(d)) continue;
+                ++nFacesD;
+
+                const label idx = grid.faceIndexOf(facei);
+                const labelVector c(grid.faceIJK(d, idx));
+                const labelVector nf(grid.nFaces(d));
+                const bool inFaceBox =
+                    c.x() >= 0 && c.x() < nf.x()
+                 && c.y() >= 0 && c.y() < nf.y()
+                 && c.z() >= 0 && c.z() < nf.z();
+                if
+                (
+                    idx < 0 || idx >= grid.nFaceIndex(d)
+                 || !inFaceBox
+                 || grid.faceIndex(d, c) != idx
+                 || grid.faceIndex(d, c.x(), c.y(), c.z()) != idx
+                 || faceLabels[idx] != facei
+                )
+                {
+                    ++nBadTrip;
+                    if (firstBad < 0) firstBad = facei;
+                    continue;
+                }
+
+                maxErrCf = max
+                (
+                    maxErrCf,
+                    errInH(grid.faceCentre(d, c), Cf[facei], h)
+                );
+
+                if
+                (
+                    mag(mag(Sf[facei]) - faceArea) > tol*faceArea
+                 || mag(Sf[facei][d]) < (1 - tol)*mag(Sf[facei])
+                )
+                {
+                    ++nBadArea;
+                }
+
+                // Cells on the low and high side of the face
+                const label cLo = grid.cellLabel(c - ed);
+                const label cHi = grid.cellLabel(c);
+                bool ok = true;
+                if (mesh.isInternalFace(facei))
+                {
+                    ok =
+                        cLo >= 0 && cHi >= 0
+                     && (
+                            (own[facei] == cLo && nei[facei] == cHi)
+                         || (own[facei] == cHi && nei[facei] == cLo)
+                        );
+                }
+                else
+                {
+                    ok =
+                        (own[facei] == cLo && cHi == -1)
+                     || (own[facei] == cHi && cLo == -1);
+                }
+                if (!ok)
+                {
+                    ++nBadCells;
+                }
+            }
+
+            // Structured face -> mesh face; a face exists where a cell is
+            // on at least one side of it
+            label nMapped = 0;
+            label nBadMap = 0;
+            label nMissing = 0;
+            forAll(faceLabels, idx)
+            {
+                const labelVector c(grid.faceIJK(d, idx));
+                const bool cellNext =
+                    grid.cellLabel(c - ed) >= 0 || grid.cellLabel(c) >= 0;
+                const label facei = faceLabels[idx];
+                if (facei < 0)
+                {
+                    if (cellNext) ++nMissing;
+                    continue;
+                }
+                ++nMapped;
+                if
+                (
+                    facei >= mesh.nFaces()
+                 || grid.faceDir(facei) != label(d)
+                 || grid.faceIndexOf(facei) != idx
+                 || !cellNext
+                )
+                {
+                    ++nBadMap;
+                }
+            }
+            nMappedAll += nMapped;
+
+            const word dn(dirNames[d]);
+            {
+                OStringStream os;
+                os  << "faces normal to " << dn << ": face label -> index -> "
+                    << "faceIJK -> face label round trip (" << nFacesD
+                    << " faces, " << nBadTrip << " bad";
+                if (firstBad >= 0) os << ", first " << firstBad;
+                os  << ")";
+                check(nBadTrip == 0, os.str());
+            }
+            {
+                OStringStream os;
+                os  << "faces normal to " << dn << ": faceCentre equals mesh"
+                    << " Cf (max error " << maxErrCf << " h), areas and"
+                    << " normals (" << nBadArea << " bad)";
+                check(maxErrCf <= tol && nBadArea == 0, os.str());
+            }
+            {
+                OStringStream os;
+                os  << "faces normal to " << dn << ": owner/neighbour are the"
+                    << " structured cells on either side (" << nBadCells
+                    << " bad)";
+                check(nBadCells == 0, os.str());
+            }
+            {
+                OStringStream os;
+                os  << "faces normal to " << dn << ": structured map holds "
+                    << nMapped << " faces of " << grid.nFaceIndex(d)
+                    << " indices, " << nNormal[d] << " mesh faces normal to "
+                    << dn << " (" << nBadMap << " bad, " << nMissing
+                    << " missing next to a cell)";
+                check
+                (
+                    nMapped == nFacesD && nMapped == nNormal[d]
+                 && nBadMap == 0 && nMissing == 0,
+                    os.str()
+                );
+            }
+        }
+
+        OStringStream os;
+        os  << "mapped faces " << nMappedAll << " = mesh faces "
+            << mesh.nFaces() << " - empty faces " << nEmptyFaces;
+        check(nMappedAll == mesh.nFaces() - nEmptyFaces, os.str());
+    }
+
+
+    // findCell ------------------------------------------------------------------
+    Random rnd(seed);
+    pointField pts(nPoints);
+    forAll(pts, i)
+    {
+        pts[i] = bb.min() + cmptMultiply(rnd.sample01<vector>(), bb.span());
+    }
+
+    {
+        label nInside = 0;
+        label nMismatch = 0;
+        label nAmbiguous = 0;
+        label nBadIJK = 0;
+        forAll(pts, i)
+        {
+            const label cm = mesh.findCell(pts[i]);
+            const label cg = grid.findCell(pts[i]);
+            if (cm >= 0) ++nInside;
+            if (cm != cg)
+            {
+                if (nearGridPlane(grid, pts[i], tol))
+                {
+                    ++nAmbiguous;
+                }
+                else
+                {
+                    if (nMismatch < 5)
+                    {
+                        Info<< "    mismatch at " << pts[i] << ": fvMesh "
+                            << cm << " uniformGrid " << cg << endl;
+                    }
+                    ++nMismatch;
+                }
+            }
+            if (cg >= 0 && grid.cellLabel(grid.whichIJK(pts[i])) != cg)
+            {
+                ++nBadIJK;
+            }
+        }
+        OStringStream os;
+        os  << "findCell agrees with fvMesh::findCell on " << nPoints
+            << " random points in the bounding box (" << nInside
+            << " inside cells, " << nMismatch << " mismatches, "
+            << nAmbiguous << " on faces, seed " << seed << ")";
+        check(nMismatch == 0 && nBadIJK == 0 && nInside > 0, os.str());
+    }
+
+    {
+        // Points in a box 20% larger in every direction: outside the mesh
+        // both must give -1
+        const vector ext(0.2*bb.span());
+        const point lo(bb.min() - ext);
+        const vector span(bb.span() + 2*ext);
+        const label nOut = max(label(1000), nPoints/10);
+        label nOutside = 0;
+        label nMismatch = 0;
+        for (label i = 0; i < nOut; ++i)
+        {
+            const point p(lo + cmptMultiply(rnd.sample01<vector>(), span));
+            const label cm = mesh.findCell(p);
+            const label cg = grid.findCell(p);
+            if (cm < 0) ++nOutside;
+            if (cm != cg && !nearGridPlane(grid, p, tol)) ++nMismatch;
+        }
+        OStringStream os;
+        os  << "findCell agrees with fvMesh::findCell on " << nOut
+            << " points of a box 20% larger (" << nOutside
+            << " outside the mesh, " << nMismatch << " mismatches)";
+        check(nMismatch == 0 && nOutside > 0, os.str());
+    }
+
+
+    // Benchmark (reported, not a pass/fail timing) ----------------------------
+    if (args.found("benchmark"))
+    {
+        const scalar minTime = args.getOrDefault<scalar>("benchTime", 1.0);
+        const label minLoops = args.getOrDefault<label>("repeat", 3);
+
+        Info<< nl << "benchmark: " << pts.size() << " points, "
+            << mesh.nCells() << " cells, " << grid.nDim() << "D" << endl;
+
+        // The octree of fvMesh::findCell is built on first use: time it
+        // apart and keep it out of the lookups
+        mesh.clearOut();
+        {
+            cpuTime cpu;
+            clockTime wall;
+            (void)mesh.cellTree();
+            (void)mesh.tetBasePtIs();
+            const double tc = cpu.elapsedCpuTime();
+            const double tw = wall.elapsedTime();
+            Info<< "benchmark: fvMesh cellTree construction cpu " << tc
+                << " s wall " << tw << " s" << endl;
+        }
+
+        label nLoopsM, nLoopsG, sumM, sumG;
+        double cpuM, wallM, cpuG, wallG;
+        timeLookups
+        (
+            meshLookup{mesh}, pts, minLoops, minTime,
+            nLoopsM, cpuM, wallM, sumM
+        );
+        timeLookups
+        (
+            gridLookup{grid}, pts, minLoops, minTime,
+            nLoopsG, cpuG, wallG, sumG
+        );
+
+        const double nM = double(nLoopsM)*pts.size();
+        const double nG = double(nLoopsG)*pts.size();
+        const double perM = cpuM/nM;
+        const double perG = cpuG/nG;
+
+        Info<< "benchmark: fvMesh::findCell      loops " << nLoopsM
+            << " cpu " << cpuM << " s wall " << wallM << " s, "
+            << 1e9*perM << " ns/lookup (cpu), "
+            << 1e9*wallM/nM << " ns/lookup (wall)" << nl
+            << "benchmark: uniformGrid::findCell loops " << nLoopsG
+            << " cpu " << cpuG << " s wall " << wallG << " s, "
+            << 1e9*perG << " ns/lookup (cpu), "
+            << 1e9*wallG/nG << " ns/lookup (wall)" << nl
+            << "benchmark: speed ratio " << perM/perG << " (cpu), "
+            << (wallM/nM)/(wallG/nG) << " (wall)" << endl;
+
+        OStringStream os;
+        os  << "benchmark lookups give the same cells (checksums " << sumM
+            << " " << sumG << ")";
+        check(sumM == sumG, os.str());
+    }
+
+
+    return finish();
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,305 @@
+/*---------------------------------------------------------------------------*\
+  picinFoam: full-particle PIC/FLIP for coastal engineering on OpenFOAM
+  Copyright (C) 2026 picinFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of picinFoam, distributed under the terms of the GNU
+    General Public License, version 3 or (at your option) any later version.
+\*---------------------------------------------------------------------------*/
+
+#include "faceVelocity.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::faceVelocity::calcOpen()
+{
+    const fvMesh& mesh = grid_.mesh();
+    const label nInternal = mesh.nInternalFaces();
+
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (!grid_.solved(d)) continue;
+        const labelList& fl = grid_.faceLabels(d);
+        scalarField& A = open_[d];
+        forAll(fl, idx)
+        {
+            // Internal faces are open; boundary faces are walls, except
+            // coupled (processor) faces which are open
+            const label facei = fl[idx];
+            if (facei < 0)
+            {
+                A[idx] = 0;
+            }
+            else if (facei < nInternal)
+            {
+                A[idx] = 1;
+            }
+            else
+            {
+                const label patchi =
+                    mesh.boundaryMesh().whichPatch(facei);
+                A[idx] = mesh.boundaryMesh()[patchi].coupled() ? 1 : 0;
+            }
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::faceVelocity::faceVelocity(const uniformGrid& grid)
+:
+    grid_(grid)
+{
+    for (direction d = 0; d < 3; ++d)
+    {
+        const label n = grid_.solved(d) ? grid_.nFaceIndex(d) : 0;
+        u_[d].setSize(n, 0);
+        weight_[d].setSize(n, 0);
+        valid_[d].setSize(n, false);
+        open_[d].setSize(n, 0);
+        uSolid_[d].setSize(n, 0);
+    }
+
+    // Corners of the multilinear stencil in the solved directions
+    DynamicList<labelVector> cs;
+    for (label k = 0; k <= (grid_.solved(2) ? 1 : 0); ++k)
+    {
+        for (label j = 0; j <= (grid_.solved(1) ? 1 : 0); ++j)
+        {
+            for (label i = 0; i <= (grid_.solved(0) ? 1 : 0); ++i)
+            {
+                cs.append(labelVector(i, j, k));
+            }
+        }
+    }
+    corners_.transfer(cs);
+
+    calcOpen();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::faceVelocity::clear()
+{
+    for (direction d = 0; d < 3; ++d)
+    {
+        u_[d] = 0;
+        weight_[d] = 0;
+        valid_[d] = false;
+    }
+}
+
+
+void Foam::faceVelocity::normalise()
+{
+    for (direction d = 0; d < 3; ++d)
+    {
+        scalarField& ud = u_[d];
+        const scalarField& wd = weight_[d];
+        List<bool>& vd = valid_[d];
+        forAll(ud, idx)
+        {
+            if (wd[idx] > VSMALL)
+            {
+                ud[idx] /= wd[idx];
+                vd[idx] = true;
+            }
+            else
+            {
+                ud[idx] = 0;
+                vd[idx] = false;
+            }
+        }
+    }
+}
+
+
+void Foam::faceVelocity::extrapolate(const label nLayers)
+{
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (!grid_.solved(d)) continue;
+
+        scalarField& ud = u_[d];
+        List<bool>& vd = valid_[d];
+        const labelVector nf(grid_.nFaces(d));
+        const label stride[3] = {1, nf.x(), nf.x()*nf.y()};
+
+        for (label layer = 0; layer < nLayers; ++layer)
+        {
+            // Faces to fill in this layer: invalid with a valid neighbour
+            label nFront = 0;
+            front_.setSize(ud.size());
+            scalarField& values = weight_[d];   // reused as scratch
+
+            forAll(ud, idx)
+            {
+                if (vd[idx]) continue;
+                const labelVector c(grid_.faceIJK(d, idx));
+                scalar sum = 0;
+                label cnt = 0;
+                for (direction e = 0; e < 3; ++e)
+                {
+                    if (!grid_.solved(e)) continue;
+                    if (c[e] > 0 && vd[idx - stride[e]])
+                    {
+                        sum += ud[idx - stride[e]];
+                        ++cnt;
+                    }
+                    if (c[e] < nf[e] - 1 && vd[idx + stride[e]])
+                    {
+                        sum += ud[idx + stride[e]];
+                        ++cnt;
+                    }
+                }
+                if (cnt)
+                {
+                    values[idx] = sum/cnt;
+                    front_[nFront++] = idx;
+                }
+            }
+            if (!nFront) break;
+
+            for (label fi = 0; fi < nFront; ++fi)
+            {
+                const label idx = front_[fi];
+                ud[idx] = values[idx];
+                vd[idx] = true;
+            }
+        }
+    }
+}
+
+
+void Foam::faceVelocity::constrain()
+{
+    for (direction d = 0; d < 3; ++d)
+    {
+        scalarField& ud = u_[d];
+        const scalarField& A = open_[d];
+        const scalarField& us = uSolid_[d];
+        forAll(ud, idx)
+        {
+            if (A[idx] < 1)
+            {
+                ud[idx] = A[idx]*ud[idx] + (1 - A[idx])*us[idx];
+            }
+        }
+    }
+}
+
+
+void Foam::faceVelocity::addAcceleration(const vector& a, const scalar dt)
+{
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (!grid_.solved(d) || a[d] == 0) continue;
+        const scalar du = a[d]*dt;
+        scalarField& ud = u_[d];
+        const List<bool>& vd = valid_[d];
+        forAll(ud, idx)
+        {
+            if (vd[idx]) ud[idx] += du;
+        }
+    }
+}
+
+
+void Foam::faceVelocity::diffuse(const scalar nu, const scalar dt)
+{
+    if (nu <= 0) return;
+
+    const vector& h = grid_.spacing();
+    scalar rate = 0;
+    for (direction e = 0; e < 3; ++e)
+    {
+        if (grid_.solved(e)) rate += 2/sqr(h[e]);
+    }
+    // Explicit stability: nu dts rate <= 1/2
+    const label nSub = max(label(1), label(ceil(2*nu*dt*rate)));
+    const scalar dts = dt/nSub;
+
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (!grid_.solved(d)) continue;
+        scalarField& ud = u_[d];
+        const List<bool>& vd = valid_[d];
+        const labelVector nf(grid_.nFaces(d));
+        const label stride[3] = {1, nf.x(), nf.x()*nf.y()};
+        scalarField& lap = weight_[d];   // scratch
+
+        for (label sub = 0; sub < nSub; ++sub)
+        {
+            forAll(ud, idx)
+            {
+                lap[idx] = 0;
+                if (!vd[idx]) continue;
+                const labelVector c(grid_.faceIJK(d, idx));
+                for (direction e = 0; e < 3; ++e)
+                {
+                    if (!grid_.solved(e)) continue;
+                    const scalar r2 = 1/sqr(h[e]);
+                    if (c[e] > 0 && vd[idx - stride[e]])
+                    {
+                        lap[idx] += r2*(ud[idx - stride[e]] - ud[idx]);
+                    }
+                    if (c[e] < nf[e] - 1 && vd[idx + stride[e]])
+                    {
+                        lap[idx] += r2*(ud[idx + stride[e]] - ud[idx]);
+                    }
+                }
+            }
+            forAll(ud, idx)
+            {
+                ud[idx] += nu*dts*lap[idx];
+            }
+        }
+    }
+}
+
+
+void Foam::faceVelocity::reconstruct(volVectorField& U) const
+{
+    vectorField& Ui = U.primitiveFieldRef();
+    Ui = Zero;
+    forAll(Ui, celli)
+    {
+        const labelVector c(grid_.cellIJK(celli));
+        for (direction d = 0; d < 3; ++d)
+        {
+            if (!grid_.solved(d)) continue;
+            labelVector cHi(c);
+            cHi[d] += 1;
+            Ui[celli][d] =
+                0.5
+               *(
+                    u_[d][grid_.faceIndex(d, c)]
+                  + u_[d][grid_.faceIndex(d, cHi)]
+                );
+        }
+    }
+    U.correctBoundaryConditions();
+}
+
+
+Foam::scalar Foam::faceVelocity::maxCourantRate() const
+{
+    scalar rate = 0;
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (!grid_.solved(d)) continue;
+        const scalarField& ud = u_[d];
+        const List<bool>& vd = valid_[d];
+        const scalar rh = grid_.rSpacing()[d];
+        forAll(ud, idx)
+        {
+            if (vd[idx]) rate = max(rate, mag(ud[idx])*rh);
+        }
+    }
+    return rate;
+}
+
+
+// ************************************************************************* //

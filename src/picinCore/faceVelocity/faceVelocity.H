@@ -1,0 +1,200 @@
+/*---------------------------------------------------------------------------*\
+  picinFoam: full-particle PIC/FLIP for coastal engineering on OpenFOAM
+  Copyright (C) 2026 picinFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of picinFoam, distributed under the terms of the GNU
+    General Public License, version 3 or (at your option) any later version.
+
+Class
+    Foam::faceVelocity
+
+Description
+    The staggered (MAC) velocity: the face-normal velocity component on
+    every face of the uniformGrid, stored per direction in the grid's
+    structured face numbering, with
+
+      - weight: the particle weight gathered by the last transfer,
+      - valid:  faces whose value is known (transferred or projected),
+      - open:   the open fraction A_f in [0,1] of each face (0 on walls and
+                outside the mesh; cut cells and moving solids lower it),
+      - uSolid: the normal velocity of the solid on (partly) closed faces.
+
+    Interpolation is multilinear on the staggered positions, O(1) per point.
+
+SourceFiles
+    faceVelocity.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef faceVelocity_H
+#define faceVelocity_H
+
+#include "uniformGrid.H"
+#include "volFields.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class faceVelocity Declaration
+\*---------------------------------------------------------------------------*/
+
+class faceVelocity
+{
+    // Private Data
+
+        const uniformGrid& grid_;
+
+        //- Face-normal velocity per direction
+        FixedList<scalarField, 3> u_;
+
+        //- Particle weight gathered per face
+        FixedList<scalarField, 3> weight_;
+
+        //- Known value
+        FixedList<List<bool>, 3> valid_;
+
+        //- Open fraction
+        FixedList<scalarField, 3> open_;
+
+        //- Solid normal velocity on (partly) closed faces
+        FixedList<scalarField, 3> uSolid_;
+
+        //- Offsets of the 2^nDim stencil corners
+        List<labelVector> corners_;
+
+        //- Work list for extrapolation
+        labelList front_;
+
+
+    // Private Member Functions
+
+        //- Set the open fractions from the mesh: 1 on internal faces
+        void calcOpen();
+
+
+public:
+
+    // Constructors
+
+        explicit faceVelocity(const uniformGrid& grid);
+
+
+    // Member Functions
+
+        const uniformGrid& grid() const { return grid_; }
+
+        scalarField& u(const direction d) { return u_[d]; }
+        const scalarField& u(const direction d) const { return u_[d]; }
+
+        scalarField& weight(const direction d) { return weight_[d]; }
+
+        List<bool>& valid(const direction d) { return valid_[d]; }
+        const List<bool>& valid(const direction d) const { return valid_[d]; }
+
+        scalarField& open(const direction d) { return open_[d]; }
+        const scalarField& open(const direction d) const { return open_[d]; }
+
+        scalarField& uSolid(const direction d) { return uSolid_[d]; }
+        const scalarField& uSolid(const direction d) const
+        {
+            return uSolid_[d];
+        }
+
+        //- Stencil corner offsets (2^nDim of them)
+        const List<labelVector>& corners() const { return corners_; }
+
+        //- Zero values and weights, mark all faces invalid
+        void clear();
+
+        //- Divide gathered sums by weights; faces with weight become valid
+        void normalise();
+
+        //- Extrapolate valid values into invalid faces, nLayers deep
+        void extrapolate(const label nLayers);
+
+        //- Set closed faces (open == 0) to the solid velocity and blend
+        //  partly open faces: u = A u + (1 - A) uSolid
+        void constrain();
+
+        //- Add a uniform acceleration times dt to the valid faces
+        void addAcceleration(const vector& a, const scalar dt);
+
+        //- Explicit viscous diffusion of valid faces (substepped)
+        void diffuse(const scalar nu, const scalar dt);
+
+        //- Velocity at p (multilinear on the staggered grid)
+        inline vector interpolate(const point& p) const;
+
+        //- Velocity at p of the field fu (same layout as u)
+        inline vector interpolate
+        (
+            const FixedList<scalarField, 3>& fu,
+            const point& p
+        ) const;
+
+        //- Access to all components
+        const FixedList<scalarField, 3>& components() const { return u_; }
+
+        //- Cell-centre velocity (mean of each cell's two faces per direction)
+        void reconstruct(volVectorField& U) const;
+
+        //- Largest |u_d|/h_d over valid faces
+        scalar maxCourantRate() const;
+};
+
+
+// * * * * * * * * * * * * * * Inline Functions  * * * * * * * * * * * * * * //
+
+inline vector faceVelocity::interpolate
+(
+    const FixedList<scalarField, 3>& fu,
+    const point& p
+) const
+{
+    vector result(Zero);
+    labelVector base;
+    vector f;
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (!grid_.solved(d)) continue;
+        grid_.faceStencil(d, p, base, f);
+        const scalarField& ud = fu[d];
+        const labelVector nf(grid_.nFaces(d));
+        scalar s = 0;
+        forAll(corners_, ci)
+        {
+            const labelVector& c = corners_[ci];
+            const scalar w =
+                (c.x() ? f.x() : 1 - f.x())
+               *(c.y() ? f.y() : 1 - f.y())
+               *(c.z() ? f.z() : 1 - f.z());
+            const label idx =
+                (base.x() + c.x())
+              + nf.x()*((base.y() + c.y()) + nf.y()*(base.z() + c.z()));
+            s += w*ud[idx];
+        }
+        result[d] = s;
+    }
+    return result;
+}
+
+
+inline vector faceVelocity::interpolate(const point& p) const
+{
+    return interpolate(u_, p);
+}
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

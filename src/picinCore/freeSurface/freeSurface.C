@@ -1,0 +1,138 @@
+/*---------------------------------------------------------------------------*\
+  picinFoam: full-particle PIC/FLIP for coastal engineering on OpenFOAM
+  Copyright (C) 2026 picinFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of picinFoam, distributed under the terms of the GNU
+    General Public License, version 3 or (at your option) any later version.
+\*---------------------------------------------------------------------------*/
+
+#include "freeSurface.H"
+#include "picinParticles.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::freeSurface::freeSurface(const uniformGrid& grid, const dictionary& dict)
+:
+    grid_(grid),
+    thetaMin_(dict.getOrDefault<scalar>("thetaMin", 0.01)),
+    alpha_(grid.nIndex(), 0),
+    phi_(grid.nIndex(), 0),
+    liquid_(grid.nIndex(), false),
+    interior_(grid.nIndex(), false),
+    nLiquid_(0)
+{
+    if (thetaMin_ <= 0 || thetaMin_ > 0.5)
+    {
+        FatalIOErrorInFunction(dict)
+            << "thetaMin " << thetaMin_ << " out of range (0, 0.5]"
+            << exit(FatalIOError);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::freeSurface::update(const picinParticles& particles)
+{
+    const labelVector n(grid_.n());
+    const label sx = 1, sy = n.x(), sz = n.x()*n.y();
+    const scalar vp = 1.0/particles.particlesPerCell();
+    const labelList& cells = grid_.cellLabels();
+
+    // Corners of the cell-centred stencil
+    const label cz = grid_.solved(2) ? 1 : 0;
+    const label cy = grid_.solved(1) ? 1 : 0;
+    const label cx = grid_.solved(0) ? 1 : 0;
+
+    alpha_ = 0;
+    const DynamicList<point>& x = particles.x();
+    const DynamicList<label>& pc = particles.cell();
+    labelVector b;
+    vector f;
+    forAll(x, i)
+    {
+        grid_.cellStencil(x[i], b, f);
+        const label base = b.x()*sx + b.y()*sy + b.z()*sz;
+        scalar lost = 0;
+        for (label k = 0; k <= cz; ++k)
+        {
+            const scalar wz = cz ? (k ? f.z() : 1 - f.z()) : 1;
+            for (label j = 0; j <= cy; ++j)
+            {
+                const scalar wyz = wz*(cy ? (j ? f.y() : 1 - f.y()) : 1);
+                for (label ii = 0; ii <= cx; ++ii)
+                {
+                    const scalar w = wyz*(cx ? (ii ? f.x() : 1 - f.x()) : 1);
+                    const label idx = base + ii*sx + j*sy + k*sz;
+                    if (cells[idx] >= 0)
+                    {
+                        alpha_[idx] += w;
+                    }
+                    else
+                    {
+                        lost += w;
+                    }
+                }
+            }
+        }
+        if (lost > 0)
+        {
+            alpha_[pc[i]] += lost;
+        }
+    }
+
+    const scalar h = cmptMin(grid_.spacing());
+    nLiquid_ = 0;
+    forAll(alpha_, c)
+    {
+        alpha_[c] *= vp;
+        phi_[c] = (0.5 - alpha_[c])*h;
+        liquid_[c] = cells[c] >= 0 && phi_[c] < 0;
+        if (liquid_[c]) ++nLiquid_;
+    }
+
+    // Interior: liquid, and every existing face neighbour liquid
+    forAll(interior_, c)
+    {
+        interior_[c] = false;
+        if (!liquid_[c]) continue;
+        const labelVector ijk(grid_.ijk(c));
+        bool all = true;
+        for (direction d = 0; d < 3 && all; ++d)
+        {
+            if (!grid_.solved(d)) continue;
+            const label s = d == 0 ? sx : (d == 1 ? sy : sz);
+            if (ijk[d] > 0 && cells[c - s] >= 0 && !liquid_[c - s]) all = false;
+            if
+            (
+                ijk[d] < n[d] - 1 && cells[c + s] >= 0 && !liquid_[c + s]
+            )
+            {
+                all = false;
+            }
+        }
+        interior_[c] = all;
+    }
+}
+
+
+void Foam::freeSurface::writeAlpha(volScalarField& alpha) const
+{
+    scalarField& a = alpha.primitiveFieldRef();
+    // Interior liquid cells are full; elsewhere the particle volume
+    // fraction, clipped. (Particle-density noise inside the liquid would
+    // otherwise show as a volume deficit once clipped.)
+    forAll(a, celli)
+    {
+        const label c = grid_.cellIndex(celli);
+        a[celli] =
+            interior_[c]
+          ? scalar(1)
+          : min(max(alpha_[c], scalar(0)), scalar(1));
+    }
+    alpha.correctBoundaryConditions();
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,120 @@
+/*---------------------------------------------------------------------------*\
+  picinFoam: full-particle PIC/FLIP for coastal engineering on OpenFOAM
+  Copyright (C) 2026 picinFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of picinFoam, distributed under the terms of the GNU
+    General Public License, version 3 or (at your option) any later version.
+
+Class
+    Foam::freeSurface
+
+Description
+    The free surface reconstructed from the particles at every step.
+
+    Each particle carries the volume V/N of the N particles it was seeded
+    with; spreading it onto cell centres with the same multilinear hat
+    kernel as the velocity transfer gives the particle volume fraction
+    alpha (exactly 1 inside a regularly seeded liquid, partition of unity
+    with the weight of missing or out-of-box cells folded back into the
+    particle's own cell, so that sum(alpha V) is the particle volume).
+
+    The level set phi = (1/2 - alpha) h, negative in liquid, has its zero at
+    the alpha = 1/2 contour; on a regular lattice of particles that is the
+    surface of the seeded water to machine precision, and the ghost-fluid
+    fraction theta = phi_l/(phi_l - phi_a) between a liquid and an air cell
+    centre places the Dirichlet condition p = 0 there (Gibou et al. 2002).
+
+    Liquid cells: phi < 0. Interior cells: liquid with all existing
+    face neighbours liquid (where reseeding may add particles).
+
+SourceFiles
+    freeSurface.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef freeSurface_H
+#define freeSurface_H
+
+#include "uniformGrid.H"
+#include "volFields.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class picinParticles;
+
+/*---------------------------------------------------------------------------*\
+                        Class freeSurface Declaration
+\*---------------------------------------------------------------------------*/
+
+class freeSurface
+{
+    // Private Data
+
+        const uniformGrid& grid_;
+
+        //- Smallest ghost-fluid fraction
+        scalar thetaMin_;
+
+        //- Particle volume fraction per structured cell
+        scalarField alpha_;
+
+        //- Level set per structured cell (< 0 liquid)
+        scalarField phi_;
+
+        //- Liquid flag per structured cell
+        List<bool> liquid_;
+
+        //- Interior liquid flag per structured cell
+        List<bool> interior_;
+
+        //- Number of liquid cells
+        label nLiquid_;
+
+
+public:
+
+    // Constructors
+
+        freeSurface(const uniformGrid& grid, const dictionary& dict);
+
+
+    // Member Functions
+
+        //- Rebuild alpha, phi and the liquid flags from the particles
+        void update(const picinParticles& particles);
+
+        const scalarField& alpha() const { return alpha_; }
+        const scalarField& phi() const { return phi_; }
+        const List<bool>& liquid() const { return liquid_; }
+        const List<bool>& interior() const { return interior_; }
+        label nLiquid() const { return nLiquid_; }
+
+        //- Ghost-fluid fraction of the distance from liquid cell l to air
+        //  cell a at which the surface lies
+        scalar theta(const label l, const label a) const
+        {
+            const scalar t = phi_[l]/(phi_[l] - phi_[a]);
+            return t < thetaMin_ ? thetaMin_ : (t > 1 ? 1 : t);
+        }
+
+        scalar thetaMin() const { return thetaMin_; }
+
+        //- alpha.water of the mesh cells: 1 in interior cells, elsewhere
+        //  the particle volume fraction clipped to [0, 1]
+        void writeAlpha(volScalarField& alpha) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

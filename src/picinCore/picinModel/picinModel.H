@@ -1,0 +1,92 @@
+/*---------------------------------------------------------------------------*\
+  picinFoam: full-particle PIC/FLIP for coastal engineering on OpenFOAM
+  Copyright (C) 2026 picinFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of picinFoam, distributed under the terms of the GNU
+    General Public License, version 3 or (at your option) any later version.
+
+Class
+    Foam::picinModel
+
+Description
+    Interface through which models act inside a picinFoam time step:
+    wave paddles and moving solids (set the face open fractions and the
+    solid velocity before the projection), relaxation zones (PIC weights,
+    particle relaxation after the solution), friction laws, ...
+
+    A model is usually owned by a function object, which registers it with
+    the solver (picinSolver::addModel) and removes it in its destructor;
+    a case without such function objects pays nothing.
+
+SourceFiles
+    picinModel.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef picinModel_H
+#define picinModel_H
+
+#include "word.H"
+#include "scalar.H"
+#include "scalarField.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class picinSolver;
+
+/*---------------------------------------------------------------------------*\
+                         Class picinModel Declaration
+\*---------------------------------------------------------------------------*/
+
+class picinModel
+{
+public:
+
+    //- Destructor
+    virtual ~picinModel() = default;
+
+
+    // Member Functions
+
+        //- Name for messages
+        virtual const word& modelName() const = 0;
+
+        //- Limit the next time step (e.g. solid motion per step)
+        virtual void limitDeltaT(const picinSolver&, scalar& dt) const
+        {}
+
+        //- Start of a step, time already advanced: move solids, set the
+        //  open fractions and solid velocities of the faces
+        virtual void updateSolids(picinSolver&)
+        {}
+
+        //- Per particle PIC weight in [0, 1] (1: pure PIC); return true if
+        //  the model set any
+        virtual bool picWeight(const picinSolver&, scalarField& w) const
+        {
+            return false;
+        }
+
+        //- After the grid-to-particle update (relax particle velocities)
+        virtual void correctParticles(picinSolver&)
+        {}
+
+        //- End of the step, particles advected
+        virtual void endStep(picinSolver&)
+        {}
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,403 @@
+/*---------------------------------------------------------------------------*\
+  picinFoam: full-particle PIC/FLIP for coastal engineering on OpenFOAM
+  Copyright (C) 2026 picinFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of picinFoam, distributed under the terms of the GNU
+    General Public License, version 3 or (at your option) any later version.
+\*---------------------------------------------------------------------------*/
+
+#include "picinParticles.H"
+#include "faceVelocity.H"
+#include "SortableList.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::picinParticles::picinParticles
+(
+    const uniformGrid& grid,
+    const dictionary& dict
+)
+:
+    grid_(grid),
+    cloudName_(dict.getOrDefault<word>("cloudName", "particles")),
+    nPerCell_
+    (
+        dict.getOrDefault<label>
+        (
+            "particlesPerCell",
+            grid.nDim() == 3 ? 8 : 4
+        )
+    ),
+    jitter_(dict.getOrDefault<scalar>("jitter", 0.5)),
+    minPerCell_(dict.getOrDefault<label>("minParticlesPerCell", -1)),
+    maxPerCell_(dict.getOrDefault<label>("maxParticlesPerCell", -1)),
+    rnd_(dict.getOrDefault<label>("seed", 1234)),
+    affine_(false),
+    nClamped_(0),
+    nAdded_(0),
+    nRemoved_(0)
+{
+    if (nPerCell_ < 1 || nPerCell_ > 64)
+    {
+        FatalIOErrorInFunction(dict)
+            << "particlesPerCell " << nPerCell_ << " out of range [1, 64]"
+            << exit(FatalIOError);
+    }
+    if (jitter_ < 0 || jitter_ > 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "jitter " << jitter_ << " out of range [0, 1]"
+            << exit(FatalIOError);
+    }
+    if (minPerCell_ < 0) minPerCell_ = max(label(1), nPerCell_/2);
+    if (maxPerCell_ < 0) maxPerCell_ = 4*nPerCell_;
+    if (minPerCell_ > nPerCell_ || maxPerCell_ < nPerCell_)
+    {
+        FatalIOErrorInFunction(dict)
+            << "need minParticlesPerCell (" << minPerCell_
+            << ") <= particlesPerCell (" << nPerCell_
+            << ") <= maxParticlesPerCell (" << maxPerCell_ << ")"
+            << exit(FatalIOError);
+    }
+    count_.setSize(grid_.nIndex(), 0);
+    start_.setSize(grid_.nIndex() + 1, 0);
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::List<Foam::point> Foam::picinParticles::subCellPositions
+(
+    const vector& g
+) const
+{
+    // m sub-cells per solved direction with m^nDim >= N, then the N lowest
+    // (along g) of them
+    const label nDim = grid_.nDim();
+    label m = 1;
+    while (pow(scalar(m), scalar(nDim)) < nPerCell_ - SMALL) ++m;
+
+    DynamicList<point> pts;
+    const label mx = grid_.solved(0) ? m : 1;
+    const label my = grid_.solved(1) ? m : 1;
+    const label mz = grid_.solved(2) ? m : 1;
+    for (label k = 0; k < mz; ++k)
+    {
+        for (label j = 0; j < my; ++j)
+        {
+            for (label i = 0; i < mx; ++i)
+            {
+                pts.append
+                (
+                    point
+                    (
+                        grid_.solved(0) ? (i + 0.5)/m : 0.5,
+                        grid_.solved(1) ? (j + 0.5)/m : 0.5,
+                        grid_.solved(2) ? (k + 0.5)/m : 0.5
+                    )
+                );
+            }
+        }
+    }
+
+    // Height along -g, lowest first; ties keep lattice order
+    const vector up(mag(g) > SMALL ? -g/mag(g) : vector(0, 0, 1));
+    SortableList<scalar> height(pts.size());
+    forAll(pts, i)
+    {
+        height[i] = (pts[i] & up) + 1e-9*i;
+    }
+    height.sort();
+
+    List<point> result(pts.size());
+    forAll(result, i)
+    {
+        result[i] = pts[height.indices()[i]];
+    }
+    return result;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::picinParticles::setAffine(const bool on)
+{
+    affine_ = on;
+    if (affine_)
+    {
+        C_.setSize(x_.size());
+        C_ = tensor::zero;
+    }
+    else
+    {
+        C_.clear();
+    }
+}
+
+
+void Foam::picinParticles::seed
+(
+    const volScalarField& alpha,
+    const volVectorField& U,
+    const vector& g
+)
+{
+    const List<point> sub(subCellPositions(g));
+    const label nSub = sub.size();
+    const vector& h = grid_.spacing();
+    const scalar m = pow(scalar(nSub), 1.0/grid_.nDim());
+
+    x_.clear();
+    u_.clear();
+    C_.clear();
+    cell_.clear();
+
+    const scalarField& a = alpha.primitiveField();
+    forAll(a, celli)
+    {
+        const label np = min(nSub, label(a[celli]*nPerCell_ + 0.5));
+        if (np <= 0) continue;
+
+        const point lo
+        (
+            grid_.cellCentre(grid_.cellIJK(celli)) - 0.5*h
+        );
+        for (label i = 0; i < np; ++i)
+        {
+            point p(sub[i]);
+            for (direction d = 0; d < 3; ++d)
+            {
+                if (!grid_.solved(d)) continue;
+                p[d] += jitter_*(rnd_.sample01<scalar>() - 0.5)/m;
+            }
+            append(lo + cmptMultiply(p, h), U[celli]);
+        }
+    }
+    sortByCell();
+}
+
+
+void Foam::picinParticles::advect
+(
+    const faceVelocity& U,
+    const scalar dt,
+    const label order
+)
+{
+    nClamped_ = 0;
+    const label n = x_.size();
+    for (label i = 0; i < n; ++i)
+    {
+        const point x0(x_[i]);
+        const vector u0(U.interpolate(x0));
+        point x1;
+        if (order >= 3)
+        {
+            // Ralston's third-order method
+            const vector u1(U.interpolate(x0 + 0.5*dt*u0));
+            const vector u2(U.interpolate(x0 + 0.75*dt*u1));
+            x1 = x0 + dt*((2.0/9.0)*u0 + (1.0/3.0)*u1 + (4.0/9.0)*u2);
+        }
+        else
+        {
+            // Midpoint
+            x1 = x0 + dt*U.interpolate(x0 + 0.5*dt*u0);
+        }
+        cell_[i] = locate(x1, x0);
+        x_[i] = x1;
+    }
+}
+
+
+void Foam::picinParticles::updateCells()
+{
+    forAll(x_, i)
+    {
+        point x(x_[i]);
+        cell_[i] = locate(x, x_[i]);
+        x_[i] = x;
+    }
+}
+
+
+void Foam::picinParticles::sortByCell()
+{
+    const label n = x_.size();
+    count_ = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        ++count_[cell_[i]];
+    }
+    start_[0] = 0;
+    forAll(count_, c)
+    {
+        start_[c + 1] = start_[c] + count_[c];
+    }
+
+    xTmp_.setSize(n);
+    uTmp_.setSize(n);
+    cellTmp_.setSize(n);
+    if (affine_) CTmp_.setSize(n);
+
+    // Scatter using a running insertion point per cell (reuse count_)
+    labelList& pos = count_;
+    forAll(pos, c)
+    {
+        pos[c] = start_[c];
+    }
+    for (label i = 0; i < n; ++i)
+    {
+        const label j = pos[cell_[i]]++;
+        xTmp_[j] = x_[i];
+        uTmp_[j] = u_[i];
+        cellTmp_[j] = cell_[i];
+        if (affine_) CTmp_[j] = C_[i];
+    }
+    x_.swap(xTmp_);
+    u_.swap(uTmp_);
+    cell_.swap(cellTmp_);
+    if (affine_) C_.swap(CTmp_);
+
+    forAll(count_, c)
+    {
+        count_[c] = start_[c + 1] - start_[c];
+    }
+}
+
+
+void Foam::picinParticles::reseed
+(
+    const List<bool>& interior,
+    const faceVelocity& U
+)
+{
+    nAdded_ = 0;
+    nRemoved_ = 0;
+
+    const vector& h = grid_.spacing();
+    const label nOld = x_.size();
+
+    // Thin out overfull cells: drop the last particles of the cell
+    List<bool> drop;
+    forAll(count_, c)
+    {
+        if (count_[c] > maxPerCell_)
+        {
+            if (drop.empty()) drop.setSize(nOld, false);
+            for (label i = start_[c] + maxPerCell_; i < start_[c + 1]; ++i)
+            {
+                drop[i] = true;
+                ++nRemoved_;
+            }
+        }
+    }
+
+    // Refill depleted interior cells up to particlesPerCell
+    forAll(count_, c)
+    {
+        if (!interior[c] || count_[c] >= minPerCell_) continue;
+        const point lo(grid_.cellCentre(grid_.ijk(c)) - 0.5*h);
+        for (label k = count_[c]; k < nPerCell_; ++k)
+        {
+            point p(lo);
+            for (direction d = 0; d < 3; ++d)
+            {
+                if (grid_.solved(d))
+                {
+                    p[d] += h[d]*(0.05 + 0.9*rnd_.sample01<scalar>());
+                }
+                else
+                {
+                    p[d] += 0.5*h[d];
+                }
+            }
+            append(p, U.interpolate(p));
+            ++nAdded_;
+        }
+    }
+
+    if (nRemoved_)
+    {
+        drop.setSize(x_.size(), false);
+        remove(drop);
+    }
+    if (nAdded_ || nRemoved_)
+    {
+        sortByCell();
+    }
+}
+
+
+void Foam::picinParticles::remove(const List<bool>& mask)
+{
+    label j = 0;
+    forAll(x_, i)
+    {
+        if (mask[i]) continue;
+        if (j != i)
+        {
+            x_[j] = x_[i];
+            u_[j] = u_[i];
+            cell_[j] = cell_[i];
+            if (affine_) C_[j] = C_[i];
+        }
+        ++j;
+    }
+    x_.setSize(j);
+    u_.setSize(j);
+    cell_.setSize(j);
+    if (affine_) C_.setSize(j);
+}
+
+
+void Foam::picinParticles::courantRates
+(
+    scalar& maxRate,
+    scalar& meanRate
+) const
+{
+    const vector& rh = grid_.rSpacing();
+    maxRate = 0;
+    scalar sum = 0;
+    forAll(u_, i)
+    {
+        const vector& u = u_[i];
+        const scalar r =
+            max(max(mag(u.x())*rh.x(), mag(u.y())*rh.y()), mag(u.z())*rh.z());
+        maxRate = max(maxRate, r);
+        sum += r;
+    }
+    label n = u_.size();
+    reduce(maxRate, maxOp<scalar>());
+    reduce(sum, sumOp<scalar>());
+    reduce(n, sumOp<label>());
+    meanRate = n ? sum/n : 0;
+}
+
+
+void Foam::picinParticles::checkFinite(const word& where) const
+{
+    forAll(u_, i)
+    {
+        const vector& u = u_[i];
+        const point& x = x_[i];
+        if
+        (
+            !std::isfinite(u.x()) || !std::isfinite(u.y())
+         || !std::isfinite(u.z()) || !std::isfinite(x.x())
+         || !std::isfinite(x.y()) || !std::isfinite(x.z())
+        )
+        {
+            FatalErrorInFunction
+                << "Particle " << i << " has a non-finite "
+                << "position " << x << " or velocity " << u
+                << " after " << where << nl
+                << "    The solution has diverged: reduce maxCo or maxDeltaT"
+                << " in system/controlDict" << exit(FatalError);
+        }
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,314 @@
+/*---------------------------------------------------------------------------*\
+  picinFoam: full-particle PIC/FLIP for coastal engineering on OpenFOAM
+  Copyright (C) 2026 picinFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of picinFoam, distributed under the terms of the GNU
+    General Public License, version 3 or (at your option) any later version.
+
+Class
+    Foam::picinParticles
+
+Description
+    The fluid particles of the full-particle PIC method, stored as
+    structure-of-arrays (position, velocity, optional affine matrix, the
+    structured index of the containing cell) and kept sorted by cell for
+    cache-friendly transfers. O(1) relocation through the uniformGrid.
+
+    I/O goes through an OpenFOAM passiveParticleCloud built at write time,
+    so lagrangian/<cloudName>/ holds the files ParaView, decomposePar and
+    reconstructPar read (positions, U, origId, ...).
+
+    Dictionary (constant/picinProperties):
+    \verbatim
+        cloudName           particles;  // lagrangian/<cloudName>
+        particlesPerCell    4;          // default 4 in 2D, 8 in 3D
+        jitter              0.5;        // random offset, fraction of the
+                                        // sub-cell size (0: regular)
+        seed                1234;       // random seed of the jitter
+        minParticlesPerCell 2;          // reseed interior cells below this
+        maxParticlesPerCell 16;         // thin out cells above this
+    \endverbatim
+
+SourceFiles
+    picinParticles.C
+    picinParticlesIO.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef picinParticles_H
+#define picinParticles_H
+
+#include "uniformGrid.H"
+#include "DynamicList.H"
+#include "tensor.H"
+#include "Random.H"
+#include "volFields.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class faceVelocity;
+
+/*---------------------------------------------------------------------------*\
+                       Class picinParticles Declaration
+\*---------------------------------------------------------------------------*/
+
+class picinParticles
+{
+    // Private Data
+
+        const uniformGrid& grid_;
+
+        //- Name of the cloud directory under lagrangian/
+        word cloudName_;
+
+        //- Particles per cell at seeding
+        label nPerCell_;
+
+        //- Jitter fraction of the sub-cell size
+        scalar jitter_;
+
+        //- Reseeding bounds
+        label minPerCell_;
+        label maxPerCell_;
+
+        //- Random numbers for jitter and reseeding
+        Random rnd_;
+
+        //- Positions
+        DynamicList<point> x_;
+
+        //- Velocities
+        DynamicList<vector> u_;
+
+        //- Affine velocity matrices (APIC), row d = grad of component d
+        DynamicList<tensor> C_;
+
+        //- Whether C_ is carried
+        bool affine_;
+
+        //- Structured cell index of each particle
+        DynamicList<label> cell_;
+
+        //- Number of particles per structured cell (after sort)
+        labelList count_;
+
+        //- First particle of each structured cell (after sort), size+1
+        labelList start_;
+
+        //- Scratch for sorting
+        DynamicList<point> xTmp_;
+        DynamicList<vector> uTmp_;
+        DynamicList<tensor> CTmp_;
+        DynamicList<label> cellTmp_;
+
+        //- Particles put back into the domain in the last advection
+        label nClamped_;
+
+        //- Particles added and removed in the last reseeding
+        label nAdded_;
+        label nRemoved_;
+
+
+    // Private Member Functions
+
+        //- Sub-cell positions of one cell, sorted along the gravity
+        //  direction (lowest first)
+        List<point> subCellPositions(const vector& g) const;
+
+
+public:
+
+    // Constructors
+
+        //- Construct from dictionary (no particles yet)
+        picinParticles(const uniformGrid& grid, const dictionary& dict);
+
+
+    // Member Functions
+
+        // Access
+
+            label size() const { return x_.size(); }
+            const word& cloudName() const { return cloudName_; }
+            label particlesPerCell() const { return nPerCell_; }
+
+            DynamicList<point>& x() { return x_; }
+            const DynamicList<point>& x() const { return x_; }
+            DynamicList<vector>& u() { return u_; }
+            const DynamicList<vector>& u() const { return u_; }
+            DynamicList<tensor>& C() { return C_; }
+            const DynamicList<tensor>& C() const { return C_; }
+            const DynamicList<label>& cell() const { return cell_; }
+
+            //- Carry affine matrices (APIC)
+            void setAffine(const bool on);
+            bool affine() const { return affine_; }
+
+            //- Particles per structured cell, valid after sortByCell()
+            const labelList& count() const { return count_; }
+
+            //- Start of each structured cell's particles after sortByCell()
+            const labelList& start() const { return start_; }
+
+            label nClamped() const { return nClamped_; }
+            label nAdded() const { return nAdded_; }
+            label nRemoved() const { return nRemoved_; }
+
+
+        // Seeding
+
+            //- Seed particlesPerCell per cell from a volume fraction:
+            //  round(alpha N) particles per cell, the lowest sub-cells
+            //  first along g; velocity from U
+            void seed
+            (
+                const volScalarField& alpha,
+                const volVectorField& U,
+                const vector& g
+            );
+
+
+        // Motion
+
+            //- Put a moved particle back into the fluid region: clamp to
+            //  the grid box and out of cells that do not exist, using its
+            //  position before the move. Returns the structured cell index.
+            inline label locate(point& x, const point& xOld);
+
+            //- Advect through the face velocity field: RK2 (midpoint) or
+            //  RK3 (Ralston's third order)
+            void advect
+            (
+                const faceVelocity& U,
+                const scalar dt,
+                const label order
+            );
+
+            //- Recompute the cell of every particle (after moving them)
+            void updateCells();
+
+            //- Counting sort by structured cell index; fills count and start
+            void sortByCell();
+
+            //- Reseed interior cells with fewer than minParticlesPerCell and
+            //  thin out cells with more than maxParticlesPerCell. interior
+            //  flags the structured cells that may be reseeded. Needs the
+            //  particles sorted by cell; leaves them sorted.
+            void reseed(const List<bool>& interior, const faceVelocity& U);
+
+            //- Remove particles where mask is true
+            void remove(const List<bool>& mask);
+
+            //- Append a particle
+            inline void append(const point& x, const vector& u);
+
+            //- Largest |u_d|/h_d and the mean over particles
+            void courantRates(scalar& maxRate, scalar& meanRate) const;
+
+            //- FatalError if any velocity or position is not finite
+            void checkFinite(const word& where) const;
+
+
+        // I/O
+
+            //- Read the cloud of a time directory if there is one;
+            //  return false if there is none
+            bool read();
+
+            //- Write the cloud into the current time directory
+            void write() const;
+};
+
+
+// * * * * * * * * * * * * * * Inline Functions  * * * * * * * * * * * * * * //
+
+inline label picinParticles::locate(point& x, const point& xOld)
+{
+    const labelVector n(grid_.n());
+    const point o(grid_.localOrigin());
+    const vector& h = grid_.spacing();
+    bool moved = false;
+
+    // 1. Inside the box: keep a small distance from its walls
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (!grid_.solved(d)) continue;
+        const scalar eps = 1e-4*h[d];
+        const scalar lo = o[d] + eps;
+        const scalar hi = o[d] + n[d]*h[d] - eps;
+        if (x[d] < lo) { x[d] = lo; moved = true; }
+        else if (x[d] > hi) { x[d] = hi; moved = true; }
+    }
+
+    labelVector c(grid_.whichIJK(x));
+    for (direction d = 0; d < 3; ++d)
+    {
+        c[d] = min(max(c[d], label(0)), n[d] - 1);
+    }
+    label idx = grid_.index(c);
+    if (grid_.cellLabel(idx) >= 0)
+    {
+        if (moved) ++nClamped_;
+        return idx;
+    }
+
+    // 2. In a cell that does not exist (a region left out of the mesh):
+    //    clamp, axis by axis, to the cell it came from
+    const labelVector cOld(grid_.whichIJK(xOld));
+    const point lo
+    (
+        o.x() + cOld.x()*h.x(), o.y() + cOld.y()*h.y(), o.z() + cOld.z()*h.z()
+    );
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (!grid_.solved(d) || c[d] == cOld[d]) continue;
+        labelVector cd(cOld);
+        cd[d] = c[d];
+        if (grid_.cellLabel(cd) < 0)
+        {
+            const scalar eps = 1e-4*h[d];
+            x[d] = min(max(x[d], lo[d] + eps), lo[d] + h[d] - eps);
+            c[d] = cOld[d];
+        }
+    }
+    idx = grid_.index(c);
+    if (grid_.cellLabel(idx) < 0)
+    {
+        // Diagonal corner: back into the old cell entirely
+        for (direction d = 0; d < 3; ++d)
+        {
+            if (!grid_.solved(d)) continue;
+            const scalar eps = 1e-4*h[d];
+            x[d] = min(max(x[d], lo[d] + eps), lo[d] + h[d] - eps);
+        }
+        idx = grid_.index(cOld);
+    }
+    ++nClamped_;
+    return idx;
+}
+
+
+inline void picinParticles::append(const point& x, const vector& u)
+{
+    x_.append(x);
+    u_.append(u);
+    if (affine_) C_.append(tensor::zero);
+    point xx(x);
+    cell_.append(locate(xx, x));
+    x_.last() = xx;
+}
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,105 @@
+/*---------------------------------------------------------------------------*\
+  picinFoam: full-particle PIC/FLIP for coastal engineering on OpenFOAM
+  Copyright (C) 2026 picinFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of picinFoam, distributed under the terms of the GNU
+    General Public License, version 3 or (at your option) any later version.
+\*---------------------------------------------------------------------------*/
+
+#include "picinParticles.H"
+#include "passiveParticleCloud.H"
+#include "IOField.H"
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::picinParticles::read()
+{
+    const fvMesh& mesh = grid_.mesh();
+    const fileName dir
+    (
+        mesh.time().timePath()/cloud::prefix/cloudName_
+    );
+    bool present = isFile(dir/"positions") || isFile(dir/"coordinates");
+    reduce(present, orOp<bool>());
+    if (!present)
+    {
+        return false;
+    }
+
+    passiveParticleCloud cloud(mesh, cloudName_, true);
+
+    IOField<vector> U
+    (
+        cloud.fieldIOobject("U", IOobject::READ_IF_PRESENT)
+    );
+    const bool hasU = U.headerOk() || U.size() == cloud.size();
+
+    x_.clear();
+    u_.clear();
+    C_.clear();
+    cell_.clear();
+    x_.reserve(cloud.size());
+
+    label i = 0;
+    forAllConstIters(cloud, iter)
+    {
+        append(iter().position(), hasU && i < U.size() ? U[i] : vector::zero);
+        ++i;
+    }
+
+    if (affine_)
+    {
+        IOField<tensor> Cp
+        (
+            cloud.fieldIOobject("C", IOobject::READ_IF_PRESENT)
+        );
+        if (Cp.size() == x_.size())
+        {
+            forAll(Cp, j) C_[j] = Cp[j];
+        }
+    }
+
+    sortByCell();
+
+    Info<< "Read " << returnReduce(x_.size(), sumOp<label>())
+        << " particles from " << dir.relative(mesh.time().path()) << endl;
+    return true;
+}
+
+
+void Foam::picinParticles::write() const
+{
+    const fvMesh& mesh = grid_.mesh();
+
+    IDLList<passiveParticle> list;
+    passiveParticleCloud cloud(mesh, cloudName_, list);
+
+    forAll(x_, i)
+    {
+        const label celli = grid_.cellLabel(cell_[i]);
+        cloud.addParticle(new passiveParticle(mesh, x_[i], celli));
+    }
+
+    cloud.write();
+
+    IOField<vector> U
+    (
+        cloud.fieldIOobject("U", IOobject::NO_READ),
+        List<vector>(u_)
+    );
+    U.write();
+
+    if (affine_)
+    {
+        IOField<tensor> Cp
+        (
+            cloud.fieldIOobject("C", IOobject::NO_READ),
+            List<tensor>(C_)
+        );
+        Cp.write();
+    }
+}
+
+
+// ************************************************************************* //

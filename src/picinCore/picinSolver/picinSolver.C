@@ -1,0 +1,554 @@
+/*---------------------------------------------------------------------------*\
+  picinFoam: full-particle PIC/FLIP for coastal engineering on OpenFOAM
+  Copyright (C) 2026 picinFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of picinFoam, distributed under the terms of the GNU
+    General Public License, version 3 or (at your option) any later version.
+\*---------------------------------------------------------------------------*/
+
+#include "picinSolver.H"
+#include "zeroGradientFvPatchFields.H"
+#include "cloud.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(picinSolver, 0);
+}
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+static IOobject picinPropertiesIO(const fvMesh& mesh)
+{
+    return IOobject
+    (
+        "picinProperties",
+        mesh.time().constant(),
+        mesh,
+        IOobject::READ_IF_PRESENT,
+        IOobject::NO_WRITE
+    );
+}
+
+
+static vector readGravity(const fvMesh& mesh)
+{
+    const uniformDimensionedVectorField g
+    (
+        IOobject
+        (
+            "g",
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    return g.value();
+}
+
+} // End namespace Foam
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::picinSolver::readTransport()
+{
+    const IOdictionary transport
+    (
+        IOobject
+        (
+            "transportProperties",
+            mesh_.time().constant(),
+            mesh_,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+
+    // interFoam cases: the liquid's subdictionary
+    const dictionary& dict =
+        transport.found(phaseName_) && transport.isDict(phaseName_)
+      ? transport.subDict(phaseName_)
+      : transport;
+
+    nu_ = dimensionedScalar("nu", dimViscosity, dict).value();
+    rho_ =
+        dict.found("rho")
+      ? dimensionedScalar("rho", dimDensity, dict).value()
+      : 1000.0;
+
+    if (nu_ < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "nu " << nu_ << " must not be negative" << exit(FatalIOError);
+    }
+    if (rho_ <= 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "rho " << rho_ << " must be positive" << exit(FatalIOError);
+    }
+}
+
+
+void Foam::picinSolver::readControls()
+{
+    const dictionary& dict = mesh_.time().controlDict();
+
+    adjustTimeStep_ = dict.getOrDefault<bool>("adjustTimeStep", true);
+    maxCo_ = dict.getOrDefault<scalar>("maxCo", 0.5);
+    maxDeltaT_ = dict.getOrDefault<scalar>("maxDeltaT", GREAT);
+
+    if (maxCo_ <= 0 || maxCo_ > 5)
+    {
+        FatalIOErrorInFunction(dict)
+            << "maxCo " << maxCo_ << " out of range (0, 5]"
+            << exit(FatalIOError);
+    }
+    if (maxDeltaT_ <= 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "maxDeltaT " << maxDeltaT_ << " must be positive"
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::picinSolver::initParticles()
+{
+    particles_.setAffine(transfer_->affine());
+
+    if (particles_.read())
+    {
+        return;
+    }
+
+    const word alphaName(IOobject::groupName("alpha", phaseName_));
+    IOobject alphaIO
+    (
+        alphaName,
+        mesh_.time().timeName(),
+        mesh_,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    if (!alphaIO.typeHeaderOk<volScalarField>(true))
+    {
+        FatalErrorInFunction
+            << "Neither a cloud in " << mesh_.time().timeName()/cloud::prefix
+            /particles_.cloudName() << " nor the field "
+            << mesh_.time().timeName()/alphaName << " to seed particles from"
+            << nl << "    Write " << alphaName << " (e.g. with setFields) in"
+            << " the start time directory" << exit(FatalError);
+    }
+
+    const volScalarField alpha0(alphaIO, mesh_);
+    const volVectorField U0
+    (
+        IOobject
+        (
+            "U",
+            mesh_.time().timeName(),
+            mesh_,
+            IOobject::READ_IF_PRESENT,
+            IOobject::NO_WRITE,
+            false
+        ),
+        mesh_,
+        dimensionedVector(dimVelocity, Zero)
+    );
+
+    particles_.seed(alpha0, U0, g_);
+
+    Info<< "Seeded " << returnReduce(particles_.size(), sumOp<label>())
+        << " particles from " << alphaName << " ("
+        << particles_.particlesPerCell() << " per cell)" << endl;
+}
+
+
+void Foam::picinSolver::stopClock(const phase ph)
+{
+    cost_[ph] +=
+        std::chrono::duration<double>
+        (
+            std::chrono::steady_clock::now() - tick_
+        ).count();
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::picinSolver::picinSolver(fvMesh& mesh)
+:
+    IOdictionary(picinPropertiesIO(mesh)),
+    mesh_(mesh),
+    grid_(mesh),
+    g_(readGravity(mesh)),
+    rho_(1000),
+    nu_(0),
+    phaseName_(getOrDefault<word>("phase", "water")),
+    adjustTimeStep_(true),
+    maxCo_(0.5),
+    maxDeltaT_(GREAT),
+    advectionOrder_(2),
+    nExtrapolate_(getOrDefault<label>("extrapolationLayers", -1)),
+    particles_(grid_, *this),
+    U_(grid_),
+    surface_(grid_, *this),
+    projection_(grid_),
+    transfer_(particleTransfer::New(grid_, *this)),
+    Uc_
+    (
+        IOobject
+        (
+            "U",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::AUTO_WRITE
+        ),
+        mesh,
+        dimensionedVector(dimVelocity, Zero),
+        zeroGradientFvPatchVectorField::typeName
+    ),
+    p_
+    (
+        IOobject
+        (
+            "p",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::AUTO_WRITE
+        ),
+        mesh,
+        dimensionedScalar(dimPressure, Zero),
+        zeroGradientFvPatchScalarField::typeName
+    ),
+    p_rgh_
+    (
+        IOobject
+        (
+            "p_rgh",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::AUTO_WRITE
+        ),
+        mesh,
+        dimensionedScalar(dimPressure, Zero),
+        zeroGradientFvPatchScalarField::typeName
+    ),
+    alpha_
+    (
+        IOobject
+        (
+            IOobject::groupName("alpha", phaseName_),
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::AUTO_WRITE
+        ),
+        mesh,
+        dimensionedScalar(dimless, Zero),
+        zeroGradientFvPatchScalarField::typeName
+    ),
+    CoMax_(0),
+    CoMean_(0),
+    cost_(0.0),
+    nSteps_(0),
+    particleSteps_(0)
+{
+    readTransport();
+    readControls();
+
+    const word adv(getOrDefault<word>("advection", "RK2"));
+    if (adv == "RK2")
+    {
+        advectionOrder_ = 2;
+    }
+    else if (adv == "RK3")
+    {
+        advectionOrder_ = 3;
+    }
+    else
+    {
+        FatalIOErrorInFunction(*this)
+            << "advection " << adv << " unknown: RK2 or RK3"
+            << exit(FatalIOError);
+    }
+
+    if (nExtrapolate_ < 0)
+    {
+        nExtrapolate_ = label(ceil(maxCo_)) + 3;
+    }
+
+    for (direction d = 0; d < 3; ++d)
+    {
+        uOld_[d].setSize(U_.u(d).size(), 0);
+    }
+
+    Info<< "picinFoam grid: " << grid_.globalN() << " cells of "
+        << grid_.spacing() << " from " << grid_.origin() << " ("
+        << grid_.nDim() << "D)" << nl
+        << "Liquid: rho " << rho_ << ", nu " << nu_ << "; gravity " << g_
+        << endl;
+
+    initParticles();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::picinSolver::addModel(picinModel& model)
+{
+    models_.append(&model);
+}
+
+
+void Foam::picinSolver::removeModel(picinModel& model)
+{
+    DynamicList<picinModel*> kept;
+    forAll(models_, i)
+    {
+        if (models_[i] != &model) kept.append(models_[i]);
+    }
+    models_.transfer(kept);
+}
+
+
+void Foam::picinSolver::setDeltaT()
+{
+    Time& runTime = const_cast<Time&>(mesh_.time());
+
+    scalar rateMax, rateMean;
+    particles_.courantRates(rateMax, rateMean);
+    if (!std::isfinite(rateMean) || !std::isfinite(rateMax))
+    {
+        particles_.checkFinite("the last time step");
+    }
+
+    // Gravity-driven flow in this box cannot go faster than free fall from
+    // far above it: anything beyond is a runaway solution
+    const vector L(cmptMultiply(vector(grid_.globalN()), grid_.spacing()));
+    const scalar uLimit = 100*sqrt(2*mag(g_)*mag(L)) + SMALL;
+    const scalar uMax = rateMax*cmptMax(grid_.spacing());
+    if (uMax > uLimit)
+    {
+        FatalErrorInFunction
+            << "Runaway solution at time " << runTime.timeName()
+            << ": particle velocity " << uMax << " m/s exceeds " << uLimit
+            << " m/s (100 x free fall across the domain)" << nl
+            << "    Reduce maxCo or maxDeltaT in system/controlDict"
+            << exit(FatalError);
+    }
+
+    const scalar dt0 = runTime.deltaTValue();
+    CoMax_ = rateMax*dt0;
+    CoMean_ = rateMean*dt0;
+
+    Info<< "Courant Number mean: " << CoMean_ << " max: " << CoMax_ << endl;
+
+    if (adjustTimeStep_)
+    {
+        const scalar maxDeltaFact = maxCo_/(CoMax_ + SMALL);
+        const scalar deltaTFact =
+            min(min(maxDeltaFact, 1.0 + 0.1*maxDeltaFact), 1.2);
+        scalar dt = min(deltaTFact*dt0, maxDeltaT_);
+        forAll(models_, i)
+        {
+            models_[i]->limitDeltaT(*this, dt);
+        }
+        runTime.setDeltaT(dt);
+        Info<< "deltaT = " << runTime.deltaTValue() << endl;
+    }
+}
+
+
+void Foam::picinSolver::updateSolids()
+{
+    forAll(models_, i)
+    {
+        models_[i]->updateSolids(*this);
+    }
+}
+
+
+void Foam::picinSolver::particleToGrid()
+{
+    startClock();
+    transfer_->particleToGrid(particles_, U_);
+    U_.extrapolate(nExtrapolate_);
+    U_.constrain();
+    for (direction d = 0; d < 3; ++d)
+    {
+        uOld_[d] = U_.u(d);
+    }
+    stopClock(TRANSFER);
+}
+
+
+void Foam::picinSolver::reconstructSurface()
+{
+    startClock();
+    surface_.update(particles_);
+    stopClock(SURFACE);
+}
+
+
+void Foam::picinSolver::applyForces()
+{
+    startClock();
+    const scalar dt = mesh_.time().deltaTValue();
+    U_.addAcceleration(g_, dt);
+    if (nu_ > 0)
+    {
+        U_.diffuse(nu_, dt);
+    }
+    stopClock(OTHER);
+}
+
+
+void Foam::picinSolver::project()
+{
+    startClock();
+    projection_.solve(U_, surface_, p_, rho_, mesh_.time().deltaTValue());
+    U_.extrapolate(nExtrapolate_);
+    U_.constrain();
+    stopClock(PRESSURE);
+}
+
+
+void Foam::picinSolver::gridToParticle()
+{
+    startClock();
+    bool anyPIC = false;
+    forAll(models_, i)
+    {
+        if (!anyPIC)
+        {
+            picWeight_.setSize(particles_.size());
+            picWeight_ = 0;
+        }
+        if (models_[i]->picWeight(*this, picWeight_))
+        {
+            anyPIC = true;
+        }
+    }
+    transfer_->gridToParticle
+    (
+        particles_,
+        U_,
+        uOld_,
+        anyPIC ? &picWeight_ : nullptr
+    );
+    forAll(models_, i)
+    {
+        models_[i]->correctParticles(*this);
+    }
+    stopClock(TRANSFER);
+}
+
+
+void Foam::picinSolver::advectParticles()
+{
+    startClock();
+    particles_.advect(U_, mesh_.time().deltaTValue(), advectionOrder_);
+    stopClock(ADVECTION);
+}
+
+
+void Foam::picinSolver::reseedParticles()
+{
+    startClock();
+    particles_.sortByCell();
+    particles_.reseed(surface_.interior(), U_);
+    forAll(models_, i)
+    {
+        models_[i]->endStep(*this);
+    }
+    ++nSteps_;
+    particleSteps_ += particles_.size();
+    stopClock(OTHER);
+}
+
+
+void Foam::picinSolver::report() const
+{
+    Info<< "Particles: " << returnReduce(particles_.size(), sumOp<label>())
+        << "  liquid cells: "
+        << returnReduce(surface_.nLiquid(), sumOp<label>());
+    const label nAdd = returnReduce(particles_.nAdded(), sumOp<label>());
+    const label nRem = returnReduce(particles_.nRemoved(), sumOp<label>());
+    const label nCl = returnReduce(particles_.nClamped(), sumOp<label>());
+    if (nAdd || nRem)
+    {
+        Info<< "  reseeded: +" << nAdd << " -" << nRem;
+    }
+    if (nCl)
+    {
+        Info<< "  put back into the fluid region: " << nCl;
+    }
+    Info<< endl;
+}
+
+
+void Foam::picinSolver::write()
+{
+    if (!mesh_.time().writeTime())
+    {
+        return;
+    }
+
+    U_.reconstruct(Uc_);
+    surface_.writeAlpha(alpha_);
+
+    const vectorField& C = mesh_.C().primitiveField();
+    const scalarField& p = p_.primitiveField();
+    scalarField& prgh = p_rgh_.primitiveFieldRef();
+    forAll(prgh, celli)
+    {
+        prgh[celli] = p[celli] - rho_*(g_ & C[celli]);
+    }
+    p_rgh_.correctBoundaryConditions();
+
+    particles_.write();
+}
+
+
+void Foam::picinSolver::writeCost(Ostream& os) const
+{
+    if (!nSteps_) return;
+
+    static const char* names[NPHASES] =
+        {"transfer", "surface", "pressure", "advection", "other"};
+
+    double total = 0;
+    forAll(cost_, i) total += cost_[i];
+
+    os  << "picinFoam cost over " << nSteps_ << " steps ("
+        << particleSteps_/nSteps_ << " particles per step on average):"
+        << nl;
+    forAll(cost_, i)
+    {
+        os  << "    " << names[i] << ": " << 1e3*cost_[i]/nSteps_
+            << " ms/step (" << 100*cost_[i]/max(total, 1e-30) << "%)" << nl;
+    }
+    const double particleWork =
+        cost_[TRANSFER] + cost_[SURFACE] + cost_[ADVECTION];
+    os  << "    particle work (transfer + surface + advection): "
+        << 1e9*particleWork/max(particleSteps_, 1.0)
+        << " ns per particle-step" << nl;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,259 @@
+/*---------------------------------------------------------------------------*\
+  picinFoam: full-particle PIC/FLIP for coastal engineering on OpenFOAM
+  Copyright (C) 2026 picinFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of picinFoam, distributed under the terms of the GNU
+    General Public License, version 3 or (at your option) any later version.
+
+Class
+    Foam::picinSolver
+
+Description
+    The full-particle PIC/FLIP free-surface method of PICIN (Kelly et al.
+    2015; Chen et al. 2016, section 2) on a uniform fvMesh, one step per
+    named function:
+
+      setDeltaT()          dt from maxCo and maxDeltaT (system/controlDict)
+      updateSolids()       models move solids / paddles (before the step)
+      particleToGrid()     particle velocities onto the MAC faces, extrapolate
+      reconstructSurface() particle volume fraction and level set
+      applyForces()        gravity (constant/g), viscosity (nu)
+      project()            pressure Poisson equation with ghost-fluid p = 0
+      gridToParticle()     FLIP/PIC blend or APIC
+      advectParticles()    RK2/RK3 in the divergence-free field
+      reseedParticles()    keep particles per cell within bounds
+      write()              U, p, p_rgh, alpha.water and the cloud
+
+    It is the IOdictionary constant/picinProperties, registered with the
+    mesh, so function objects find it with
+    mesh.lookupObject<picinSolver>("picinProperties").
+
+    constant/picinProperties (all entries optional):
+    \verbatim
+        transfer            FLIP;       // FLIP or APIC
+        FLIPCoeffs          { ratio 0.97; }
+        advection           RK2;        // RK2 or RK3
+        particlesPerCell    4;          // 4 in 2D, 8 in 3D by default
+        jitter              0.5;
+        minParticlesPerCell 2;
+        maxParticlesPerCell 16;
+        extrapolationLayers 4;
+        thetaMin            0.01;       // smallest ghost-fluid fraction
+        phase               water;      // seeds from 0/alpha.water
+        cloudName           particles;
+    \endverbatim
+
+    constant/transportProperties: nu and rho, or the water subdictionary of
+    an interFoam case (water { nu ...; rho ...; }). constant/g: gravity.
+
+SourceFiles
+    picinSolver.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef picinSolver_H
+#define picinSolver_H
+
+#include "IOdictionary.H"
+#include "uniformGrid.H"
+#include "faceVelocity.H"
+#include "picinParticles.H"
+#include "freeSurface.H"
+#include "pressureProjection.H"
+#include "particleTransfer.H"
+#include "picinModel.H"
+#include "volFields.H"
+#include "uniformDimensionedFields.H"
+
+#include <chrono>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class picinSolver Declaration
+\*---------------------------------------------------------------------------*/
+
+class picinSolver
+:
+    public IOdictionary
+{
+public:
+
+    //- Phases of a step whose cost is reported
+    enum phase { TRANSFER, SURFACE, PRESSURE, ADVECTION, OTHER, NPHASES };
+
+
+private:
+
+    // Private Data
+
+        fvMesh& mesh_;
+
+        //- Uniform grid addressing
+        uniformGrid grid_;
+
+        //- Gravity
+        vector g_;
+
+        //- Density and kinematic viscosity of the liquid
+        scalar rho_;
+        scalar nu_;
+
+        //- Phase name (alpha.<phase>)
+        word phaseName_;
+
+        //- Courant number limits (system/controlDict)
+        bool adjustTimeStep_;
+        scalar maxCo_;
+        scalar maxDeltaT_;
+
+        //- Runge-Kutta order of the advection (2 or 3)
+        label advectionOrder_;
+
+        //- Extrapolation layers
+        label nExtrapolate_;
+
+        //- Particles
+        picinParticles particles_;
+
+        //- MAC velocity
+        faceVelocity U_;
+
+        //- Face velocity after particleToGrid (FLIP needs it)
+        FixedList<scalarField, 3> uOld_;
+
+        //- Free surface
+        freeSurface surface_;
+
+        //- Pressure projection
+        pressureProjection projection_;
+
+        //- Transfer scheme
+        autoPtr<particleTransfer> transfer_;
+
+        //- Output fields
+        volVectorField Uc_;
+        volScalarField p_;
+        volScalarField p_rgh_;
+        volScalarField alpha_;
+
+        //- Models acting inside the step
+        DynamicList<picinModel*> models_;
+
+        //- Per particle PIC weight (only when a model asks)
+        scalarField picWeight_;
+
+        //- Courant numbers of the particles at the start of the step
+        scalar CoMax_;
+        scalar CoMean_;
+
+        //- Cost per phase (s) and steps
+        FixedList<double, NPHASES> cost_;
+        label nSteps_;
+        double particleSteps_;
+        std::chrono::steady_clock::time_point tick_;
+
+
+    // Private Member Functions
+
+        //- Read transportProperties
+        void readTransport();
+
+        //- Read controlDict entries
+        void readControls();
+
+        //- Seed from alpha or read the cloud of the start time
+        void initParticles();
+
+        //- Timing
+        void startClock() { tick_ = std::chrono::steady_clock::now(); }
+        void stopClock(const phase ph);
+
+
+public:
+
+    //- Runtime type information
+    TypeName("picinSolver");
+
+
+    // Constructors
+
+        //- Construct for mesh, reading constant/picinProperties
+        explicit picinSolver(fvMesh& mesh);
+
+
+    //- Destructor
+    virtual ~picinSolver() = default;
+
+
+    // Member Functions
+
+        // Access
+
+            const fvMesh& mesh() const { return mesh_; }
+            const uniformGrid& grid() const { return grid_; }
+            const vector& g() const { return g_; }
+            scalar rho() const { return rho_; }
+            scalar nu() const { return nu_; }
+            picinParticles& particles() { return particles_; }
+            const picinParticles& particles() const { return particles_; }
+            faceVelocity& U() { return U_; }
+            const faceVelocity& U() const { return U_; }
+            const freeSurface& surface() const { return surface_; }
+            const volScalarField& p() const { return p_; }
+            scalar CoMax() const { return CoMax_; }
+
+
+        // Models
+
+            void addModel(picinModel& model);
+            void removeModel(picinModel& model);
+
+
+        // Time step
+
+            //- Courant number of the particles and the new deltaT
+            void setDeltaT();
+
+
+        // The step
+
+            void updateSolids();
+            void particleToGrid();
+            void reconstructSurface();
+            void applyForces();
+            void project();
+            void gridToParticle();
+            void advectParticles();
+            void reseedParticles();
+
+            //- Print the step's particle line
+            void report() const;
+
+
+        // Output
+
+            //- At write times: update U, p_rgh, alpha and write the cloud
+            void write();
+
+            //- Cost per phase over the run
+            void writeCost(Ostream& os) const;
+
+            //- regIOobject: nothing extra (the dictionary is not rewritten)
+            virtual bool writeData(Ostream&) const { return true; }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

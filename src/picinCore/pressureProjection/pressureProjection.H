@@ -1,0 +1,112 @@
+/*---------------------------------------------------------------------------*\
+  picinFoam: full-particle PIC/FLIP for coastal engineering on OpenFOAM
+  Copyright (C) 2026 picinFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of picinFoam, distributed under the terms of the GNU
+    General Public License, version 3 or (at your option) any later version.
+
+Class
+    Foam::pressureProjection
+
+Description
+    Pressure projection of the face velocities onto a divergence-free field
+    in the liquid (Chorin splitting on the MAC grid), with
+
+      - the pressure Poisson equation in every liquid cell
+            sum_f A_f (p_i - p_nb)/(h_f^2 theta_f)
+          = -(rho/dt) sum_f (+-)(A_f u*_f + (1 - A_f) u_solid,f)/h_f
+        (Batty, Bertails & Bridson 2007 face weights A_f),
+      - Dirichlet p = 0 on the free surface by the ghost-fluid method: a
+        face from liquid cell i to air has p_nb = 0 at the fraction theta_f
+        of the distance (Gibou et al. 2002), which adds to the diagonal only,
+      - air cells and cells outside the liquid fixed at p = 0.
+
+    The matrix is an OpenFOAM fvScalarMatrix on the mesh's face addressing,
+    symmetric positive definite, solved with the solver of p in
+    system/fvSolution (GAMG, PCG, ...), so the log shows the usual residuals.
+
+    The velocity of every open face next to a liquid cell is then corrected,
+        u_f = u*_f - (dt/rho)(p_hi - p_lo)/(h_f theta_f),
+    and marked valid; the others are left to extrapolation.
+
+SourceFiles
+    pressureProjection.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef pressureProjection_H
+#define pressureProjection_H
+
+#include "faceVelocity.H"
+#include "freeSurface.H"
+#include "fvMatrices.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                     Class pressureProjection Declaration
+\*---------------------------------------------------------------------------*/
+
+class pressureProjection
+{
+    // Private Data
+
+        const uniformGrid& grid_;
+
+        //- Per internal mesh face: its direction and structured face index
+        labelList faceDir_;
+        labelList faceIdx_;
+
+        //- Pressure per structured cell (0 outside the liquid)
+        scalarField pS_;
+
+        //- Divergence per structured cell of the last projection
+        scalarField div_;
+
+
+public:
+
+    // Constructors
+
+        explicit pressureProjection(const uniformGrid& grid);
+
+
+    // Member Functions
+
+        //- Divergence of the face flux per structured cell
+        void divergence(const faceVelocity& U, scalarField& div) const;
+
+        //- Assemble and solve for p, then correct U. Returns the solver
+        //  performance.
+        solverPerformance solve
+        (
+            faceVelocity& U,
+            const freeSurface& surface,
+            volScalarField& p,
+            const scalar rho,
+            const scalar dt
+        );
+
+        //- Largest |div u| h over liquid cells (after projection: ~ the
+        //  solver tolerance)
+        scalar maxDivergence
+        (
+            const faceVelocity& U,
+            const freeSurface& surface
+        );
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -225,7 +225,7 @@ int main(int argc, char *argv[])
     (
         "repeat",
         "N",
-        "Benchmark: minimum number of loops over the points (default 3)"
+        "Benchmark: minimum number of loops over the points (default 1)"
     );
 
     #include "setRootCase.H"
@@ -270,7 +270,7 @@ int main(int argc, char *argv[])
         << nl << endl;
 
 
-    // Grid box ----------------------------------------------------------------
+    // Grid box ---------------------------------------------------------------
     {
         OStringStream os;
         const scalar eMin = errInH(grid.origin(), bb.min(), h);
@@ -288,7 +288,7 @@ int main(int argc, char *argv[])
     }
 
 
-    // 2D/3D and empty direction -----------------------------------------------
+    // 2D/3D and empty direction ----------------------------------------------
     {
         const Vector<label>& solD = mesh.solutionD();
         bool ok = true;
@@ -339,7 +339,7 @@ int main(int argc, char *argv[])
     }
 
 
-    // Cells ---------------------------------------------------------------------
+    // Cells ------------------------------------------------------------------
     {
         const vectorField& C = mesh.cellCentres();
         const scalarField& V = mesh.V();
@@ -426,7 +426,7 @@ int main(int argc, char *argv[])
     }
 
 
-    // Faces ---------------------------------------------------------------------
+    // Faces ------------------------------------------------------------------
     {
         const vectorField& Cf = mesh.faceCentres();
         const vectorField& Sf = mesh.faceAreas();
@@ -645,7 +645,7 @@ int main(int argc, char *argv[])
     }
 
 
-    // findCell ------------------------------------------------------------------
+    // findCell ---------------------------------------------------------------
     Random rnd(seed);
     pointField pts(nPoints);
     forAll(pts, i)
@@ -721,7 +721,7 @@ int main(int argc, char *argv[])
     if (args.found("benchmark"))
     {
         const scalar minTime = args.getOrDefault<scalar>("benchTime", 1.0);
-        const label minLoops = args.getOrDefault<label>("repeat", 3);
+        const label minLoops = args.getOrDefault<label>("repeat", 1);
 
         Info<< nl << "benchmark: " << pts.size() << " points, "
             << mesh.nCells() << " cells, " << grid.nDim() << "D" << endl;
@@ -738,6 +738,24 @@ int main(int argc, char *argv[])
             const double tw = wall.elapsedTime();
             Info<< "benchmark: fvMesh cellTree construction cpu " << tc
                 << " s wall " << tw << " s" << endl;
+
+            // Octree shape: cells per leaf decide the cost of a lookup
+            const labelListList& leaves = mesh.cellTree().contents();
+            label nLeaves = 0;
+            label nEntries = 0;
+            label maxLeaf = 0;
+            forAll(leaves, leafi)
+            {
+                if (leaves[leafi].empty()) continue;
+                ++nLeaves;
+                nEntries += leaves[leafi].size();
+                maxLeaf = max(maxLeaf, leaves[leafi].size());
+            }
+            Info<< "benchmark: fvMesh cellTree "
+                << mesh.cellTree().nodes().size() << " nodes, " << nLeaves
+                << " non-empty leaves, cells per leaf mean " << scalar(nEntries)/max(nLeaves, label(1))
+                << " max " << maxLeaf << ", duplicity "
+                << scalar(nEntries)/mesh.nCells() << endl;
         }
 
         label nLoopsM, nLoopsG, sumM, sumG;

@@ -118,55 +118,118 @@ void Foam::faceVelocity::normalise()
 
 void Foam::faceVelocity::extrapolate(const label nLayers)
 {
+    // Layer by layer, an invalid face next to valid ones takes the mean of
+    // its valid neighbours (same direction). The first layer scans the
+    // grid; later layers visit only the neighbours of the previous front.
     for (direction d = 0; d < 3; ++d)
     {
-        if (!grid_.solved(d)) continue;
+        if (!grid_.solved(d) || nLayers < 1) continue;
 
         scalarField& ud = u_[d];
         List<bool>& vd = valid_[d];
+        scalarField& values = weight_[d];   // reused as scratch
         const labelVector nf(grid_.nFaces(d));
         const label stride[3] = {1, nf.x(), nf.x()*nf.y()};
 
-        for (label layer = 0; layer < nLayers; ++layer)
-        {
-            // Faces to fill in this layer: invalid with a valid neighbour
-            label nFront = 0;
-            front_.setSize(ud.size());
-            scalarField& values = weight_[d];   // reused as scratch
+        front_.setSize(ud.size());
+        queued_.setSize(ud.size());
+        label nFront = 0;
 
-            forAll(ud, idx)
+        // Mean of the valid neighbours of face idx at (i,j,k) = c
+        auto fill = [&](const label idx, const labelVector& c) -> bool
+        {
+            scalar sum = 0;
+            label cnt = 0;
+            for (direction e = 0; e < 3; ++e)
             {
-                if (vd[idx]) continue;
-                const labelVector c(grid_.faceIJK(d, idx));
-                scalar sum = 0;
-                label cnt = 0;
+                if (!grid_.solved(e)) continue;
+                if (c[e] > 0 && vd[idx - stride[e]])
+                {
+                    sum += ud[idx - stride[e]];
+                    ++cnt;
+                }
+                if (c[e] < nf[e] - 1 && vd[idx + stride[e]])
+                {
+                    sum += ud[idx + stride[e]];
+                    ++cnt;
+                }
+            }
+            if (cnt)
+            {
+                values[idx] = sum/cnt;
+                return true;
+            }
+            return false;
+        };
+
+        // First layer: scan
+        labelVector c;
+        label idx = 0;
+        for (c.z() = 0; c.z() < nf.z(); ++c.z())
+        {
+            for (c.y() = 0; c.y() < nf.y(); ++c.y())
+            {
+                for (c.x() = 0; c.x() < nf.x(); ++c.x(), ++idx)
+                {
+                    queued_[idx] = false;
+                    if (!vd[idx] && fill(idx, c))
+                    {
+                        front_[nFront++] = idx;
+                    }
+                }
+            }
+        }
+
+        for (label layer = 0; layer < nLayers && nFront; ++layer)
+        {
+            for (label fi = 0; fi < nFront; ++fi)
+            {
+                const label i = front_[fi];
+                ud[i] = values[i];
+                vd[i] = true;
+            }
+            if (layer == nLayers - 1) break;
+
+            // Candidates of the next layer: invalid neighbours of the front
+            label nNext = 0;
+            next_.setSize(ud.size());
+            for (label fi = 0; fi < nFront; ++fi)
+            {
+                const label i = front_[fi];
+                const labelVector ci(grid_.faceIJK(d, i));
                 for (direction e = 0; e < 3; ++e)
                 {
                     if (!grid_.solved(e)) continue;
-                    if (c[e] > 0 && vd[idx - stride[e]])
+                    if (ci[e] > 0)
                     {
-                        sum += ud[idx - stride[e]];
-                        ++cnt;
+                        const label j = i - stride[e];
+                        if (!vd[j] && !queued_[j])
+                        {
+                            queued_[j] = true;
+                            next_[nNext++] = j;
+                        }
                     }
-                    if (c[e] < nf[e] - 1 && vd[idx + stride[e]])
+                    if (ci[e] < nf[e] - 1)
                     {
-                        sum += ud[idx + stride[e]];
-                        ++cnt;
+                        const label j = i + stride[e];
+                        if (!vd[j] && !queued_[j])
+                        {
+                            queued_[j] = true;
+                            next_[nNext++] = j;
+                        }
                     }
-                }
-                if (cnt)
-                {
-                    values[idx] = sum/cnt;
-                    front_[nFront++] = idx;
                 }
             }
-            if (!nFront) break;
 
-            for (label fi = 0; fi < nFront; ++fi)
+            nFront = 0;
+            for (label ni = 0; ni < nNext; ++ni)
             {
-                const label idx = front_[fi];
-                ud[idx] = values[idx];
-                vd[idx] = true;
+                const label j = next_[ni];
+                queued_[j] = false;
+                if (fill(j, grid_.faceIJK(d, j)))
+                {
+                    front_[nFront++] = j;
+                }
             }
         }
     }

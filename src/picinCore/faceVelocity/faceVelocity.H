@@ -66,8 +66,10 @@ class faceVelocity
         //- Offsets of the 2^nDim stencil corners
         List<labelVector> corners_;
 
-        //- Work list for extrapolation
+        //- Work lists for extrapolation
         labelList front_;
+        labelList next_;
+        List<bool> queued_;
 
 
     // Private Member Functions

@@ -50,8 +50,8 @@ Foam::picinParticles::picinParticles
             << "jitter " << jitter_ << " out of range [0, 1]"
             << exit(FatalIOError);
     }
-    if (minPerCell_ < 0) minPerCell_ = max(label(1), nPerCell_/2);
-    if (maxPerCell_ < 0) maxPerCell_ = 4*nPerCell_;
+    if (minPerCell_ < 0) minPerCell_ = max(label(1), nPerCell_/4);
+    if (maxPerCell_ < 0) maxPerCell_ = 2*nPerCell_;
     if (minPerCell_ > nPerCell_ || maxPerCell_ < nPerCell_)
     {
         FatalIOErrorInFunction(dict)
@@ -278,11 +278,12 @@ void Foam::picinParticles::reseed
     const vector& h = grid_.spacing();
     const label nOld = x_.size();
 
-    // Thin out overfull cells: drop the last particles of the cell
+    // Thin out overfull interior cells: drop the last particles of the cell
+    // (never at the surface, where the particles carry its position)
     List<bool> drop;
     forAll(count_, c)
     {
-        if (count_[c] > maxPerCell_)
+        if (interior[c] && count_[c] > maxPerCell_)
         {
             if (drop.empty()) drop.setSize(nOld, false);
             for (label i = start_[c] + maxPerCell_; i < start_[c + 1]; ++i)
@@ -293,12 +294,16 @@ void Foam::picinParticles::reseed
         }
     }
 
-    // Refill depleted interior cells up to particlesPerCell
+    // Refill depleted interior cells up to half of particlesPerCell (or
+    // minParticlesPerCell if larger): enough to keep the transfer
+    // well-posed without inflating the particle count where the particle
+    // density merely fluctuates
+    const label nFill = max(minPerCell_, max(label(1), nPerCell_/2));
     forAll(count_, c)
     {
         if (!interior[c] || count_[c] >= minPerCell_) continue;
         const point lo(grid_.cellCentre(grid_.ijk(c)) - 0.5*h);
-        for (label k = count_[c]; k < nPerCell_; ++k)
+        for (label k = count_[c]; k < nFill; ++k)
         {
             point p(lo);
             for (direction d = 0; d < 3; ++d)

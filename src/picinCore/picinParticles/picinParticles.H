@@ -26,8 +26,9 @@ Description
         jitter              0.5;        // random offset, fraction of the
                                         // sub-cell size (0: regular)
         seed                1234;       // random seed of the jitter
-        minParticlesPerCell 2;          // reseed interior cells below this
-        maxParticlesPerCell 16;         // thin out cells above this
+        minParticlesPerCell 1;          // refill interior cells below this
+                                        // to max(min, N/2); defaults N/4, 2N
+        maxParticlesPerCell 8;          // thin out interior cells above this
     \endverbatim
 
 SourceFiles

@@ -25,6 +25,10 @@ static const char* dirName[3] = {"x", "y", "z"};
 
 void Foam::uniformGrid::calcGeometry()
 {
+    const fileName meshDir
+    (
+        mesh_.time().path()/mesh_.facesInstance()/mesh_.meshDir()
+    );
     const pointField& pts = mesh_.points();
     const vectorField& Sf = mesh_.faceAreas();
     const scalarField magSf(mag(Sf));
@@ -37,7 +41,7 @@ void Foam::uniformGrid::calcGeometry()
         if (cmptMax(an) < 1 - 1e-6)
         {
             FatalErrorInFunction
-                << "Mesh " << mesh_.polyMesh::path() << " is not axis-aligned:"
+                << "Mesh " << meshDir << " is not axis-aligned:"
                 << " face " << facei << " at " << mesh_.faceCentres()[facei]
                 << " has unit normal " << n << nl
                 << "    picinFoam needs a uniform Cartesian grid whose faces"
@@ -124,7 +128,7 @@ void Foam::uniformGrid::calcGeometry()
         if (hMaxG[d] - hMinG[d] > tol_*hMaxG[d])
         {
             FatalErrorInFunction
-                << "Mesh " << mesh_.polyMesh::path() << " is not uniform in "
+                << "Mesh " << meshDir << " is not uniform in "
                 << dirName[d] << ": cell sizes range from " << hMinG[d]
                 << " to " << hMaxG[d];
             if (!Pstream::parRun() && worstCell[d] >= 0)
@@ -146,17 +150,8 @@ void Foam::uniformGrid::calcGeometry()
     rh_ = cmptDivide(vector::one, h_);
 
     // 4. Global box
-    point lo(Zero), hi(Zero);
-    if (pts.size())
-    {
-        lo = gMin(pts);
-        hi = gMax(pts);
-    }
-    else
-    {
-        lo = gMin(pts);
-        hi = gMax(pts);
-    }
+    const point lo(gMin(pts));
+    const point hi(gMax(pts));
     origin_ = lo;
     for (direction d = 0; d < 3; ++d)
     {

@@ -111,8 +111,10 @@ def damBreak(args):
     check("damBreak.frontData", s["rmseZrel"] < args.tolData,
           "surge front RMSE against Martin & Moyce %.3f (%.2f%% of the last point; limit %.1f%%)"
           % (s["rmseZ"], s["rmseZrel"], args.tolData))
-    check("damBreak.columnData", s["rmseHrel"] < 5.0,
-          "residual column RMSE %.4f (%.2f%%, limit 5%%)" % (s["rmseH"], s["rmseHrel"]))
+    # The column height is measured in whole cells: dy/(n^2 a) = 1/40 at a/20
+    check("damBreak.columnData", s["rmseH"] < args.cellH,
+          "residual column RMSE %.4f (%.2f%%; limit one cell, %.4f)"
+          % (s["rmseH"], s["rmseHrel"], args.cellH))
     check("damBreak.volume", s["maxAbsVolumeDrift"] < 1.0,
           "largest |volume drift| %.3f%% (limit 1%%), at the end %.3f%%"
           % (s["maxAbsVolumeDrift"], s["volumeDrift"]))
@@ -168,6 +170,7 @@ def main():
     p.set_defaults(func=hydrostatic)
     p = sub.add_parser("damBreak"); p.add_argument("case"); p.add_argument("--reference")
     p.add_argument("--tolData", type=float, default=8.0)
+    p.add_argument("--cellH", type=float, default=1.0 / 40)
     p.set_defaults(func=damBreak)
     p = sub.add_parser("compareFronts"); p.add_argument("a"); p.add_argument("b")
     p.add_argument("--tol", type=float, default=0.05); p.add_argument("--name", default="fronts")

@@ -76,10 +76,29 @@ Foam::faceVelocity::faceVelocity(const uniformGrid& grid)
     corners_.transfer(cs);
 
     calcOpen();
+
+    cellFractionStatic_.setSize(grid_.nIndex());
+    forAll(cellFractionStatic_, c)
+    {
+        cellFractionStatic_[c] = grid_.cellLabel(c) >= 0 ? 1 : 0;
+    }
+    cellFraction_ = cellFractionStatic_;
+    openStatic_ = open_;
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::faceVelocity::resetSolids()
+{
+    for (direction d = 0; d < 3; ++d)
+    {
+        open_[d] = openStatic_[d];
+        uSolid_[d] = 0;
+    }
+    cellFraction_ = cellFractionStatic_;
+}
+
 
 void Foam::faceVelocity::clear()
 {

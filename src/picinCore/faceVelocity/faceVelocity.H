@@ -18,7 +18,11 @@ Description
       - valid:  faces whose value is known (transferred or projected),
       - open:   the open fraction A_f in [0,1] of each face (0 on walls and
                 outside the mesh; cut cells and moving solids lower it),
-      - uSolid: the normal velocity of the solid on (partly) closed faces.
+      - uSolid: the normal velocity of the solid on (partly) closed faces,
+    - cellFraction: the fluid volume fraction of each cell (cut cells).
+
+    The fixed geometry (walls, regions left out of the mesh) is kept apart
+    so that moving solids can cut into it afresh every step.
 
     Interpolation is multilinear on the staggered positions, O(1) per point.
 
@@ -63,6 +67,15 @@ class faceVelocity
         //- Solid normal velocity on (partly) closed faces
         FixedList<scalarField, 3> uSolid_;
 
+        //- Open fractions of the fixed geometry (mesh walls, cut cells)
+        FixedList<scalarField, 3> openStatic_;
+
+        //- Fluid volume fraction per structured cell (0: no cell or solid)
+        scalarField cellFraction_;
+
+        //- Same for the fixed geometry
+        scalarField cellFractionStatic_;
+
         //- Offsets of the 2^nDim stencil corners
         List<labelVector> corners_;
 
@@ -105,6 +118,20 @@ public:
         {
             return uSolid_[d];
         }
+
+        //- Fluid volume fraction per structured cell
+        scalarField& cellFraction() { return cellFraction_; }
+        const scalarField& cellFraction() const { return cellFraction_; }
+
+        //- Open fractions of the fixed geometry
+        const scalarField& openStatic(const direction d) const
+        {
+            return openStatic_[d];
+        }
+
+        //- Back to the fixed geometry: open fractions, cell fractions,
+        //  zero solid velocity (moving solids then cut into it)
+        void resetSolids();
 
         //- Stencil corner offsets (2^nDim of them)
         const List<labelVector>& corners() const { return corners_; }

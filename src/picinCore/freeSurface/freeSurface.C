@@ -20,7 +20,8 @@ Foam::freeSurface::freeSurface(const uniformGrid& grid, const dictionary& dict)
     phi_(grid.nIndex(), 0),
     liquid_(grid.nIndex(), false),
     interior_(grid.nIndex(), false),
-    nLiquid_(0)
+    nLiquid_(0),
+    cellFraction_(nullptr)
 {
     if (thetaMin_ <= 0 || thetaMin_ > 0.5)
     {
@@ -33,7 +34,11 @@ Foam::freeSurface::freeSurface(const uniformGrid& grid, const dictionary& dict)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::freeSurface::update(const picinParticles& particles)
+void Foam::freeSurface::update
+(
+    const picinParticles& particles,
+    const scalarField& cellFraction
+)
 {
     const labelVector n(grid_.n());
     const label sx = 1, sy = n.x(), sz = n.x()*n.y();
@@ -82,13 +87,15 @@ void Foam::freeSurface::update(const picinParticles& particles)
         }
     }
 
+    cellFraction_ = &cellFraction;
     const scalar h = cmptMin(grid_.spacing());
     nLiquid_ = 0;
     forAll(alpha_, c)
     {
-        alpha_[c] *= vp;
+        const scalar f = cellFraction[c];
+        alpha_[c] *= (f < 1 ? vp/max(f, 1e-3) : vp);
         phi_[c] = (0.5 - alpha_[c])*h;
-        liquid_[c] = cells[c] >= 0 && phi_[c] < 0;
+        liquid_[c] = f > 0 && phi_[c] < 0;
         if (liquid_[c]) ++nLiquid_;
     }
 
@@ -96,7 +103,7 @@ void Foam::freeSurface::update(const picinParticles& particles)
     forAll(interior_, c)
     {
         interior_[c] = false;
-        if (!liquid_[c]) continue;
+        if (!liquid_[c] || cellFraction[c] < 1) continue;
         const labelVector ijk(grid_.ijk(c));
         bool all = true;
         for (direction d = 0; d < 3 && all; ++d)
@@ -117,6 +124,52 @@ void Foam::freeSurface::update(const picinParticles& particles)
 }
 
 
+Foam::scalar Foam::freeSurface::columnDepth
+(
+    const point& p,
+    const direction up
+) const
+{
+    const labelVector n(grid_.n());
+    const scalar hUp = grid_.spacing()[up];
+
+    labelVector b;
+    vector f;
+    grid_.cellStencil(p, b, f);
+
+    // Horizontal directions: multilinear weights of the 1, 2 or 4 columns
+    scalar depth = 0;
+    const label m0 = (up == 0 ? 1 : 0);
+    const label m1 = (up == 2 ? 1 : 2);
+    const label c0 = grid_.solved(m0) ? 1 : 0;
+    const label c1 = grid_.solved(m1) && m1 != m0 ? 1 : 0;
+    for (label j = 0; j <= c1; ++j)
+    {
+        for (label i = 0; i <= c0; ++i)
+        {
+            scalar w = 1;
+            labelVector c(b);
+            if (c0) { w *= i ? f[m0] : 1 - f[m0]; c[m0] += i; }
+            if (c1) { w *= j ? f[m1] : 1 - f[m1]; c[m1] += j; }
+            if (w <= 0) continue;
+            scalar col = 0;
+            for (c[up] = 0; c[up] < n[up]; ++c[up])
+            {
+                const label idx = grid_.index(c);
+                if (grid_.cellLabel(idx) < 0) continue;
+                const scalar fr = cellFraction_ ? (*cellFraction_)[idx] : 1;
+                col +=
+                    interior_[idx]
+                  ? fr
+                  : fr*min(max(alpha_[idx], scalar(0)), scalar(1));
+            }
+            depth += w*col*hUp;
+        }
+    }
+    return depth;
+}
+
+
 void Foam::freeSurface::writeAlpha(volScalarField& alpha) const
 {
     scalarField& a = alpha.primitiveFieldRef();
@@ -130,6 +183,11 @@ void Foam::freeSurface::writeAlpha(volScalarField& alpha) const
             interior_[c]
           ? scalar(1)
           : min(max(alpha_[c], scalar(0)), scalar(1));
+        if (alpha_[c] > 0 && cellFraction_ && (*cellFraction_)[c] < 1)
+        {
+            // Water volume of a cut cell, relative to the whole cell
+            a[celli] *= (*cellFraction_)[c];
+        }
     }
     alpha.correctBoundaryConditions();
 }

@@ -25,8 +25,10 @@ Description
     fraction theta = phi_l/(phi_l - phi_a) between a liquid and an air cell
     centre places the Dirichlet condition p = 0 there (Gibou et al. 2002).
 
-    Liquid cells: phi < 0. Interior cells: liquid with all existing
-    face neighbours liquid (where reseeding may add particles).
+    In a cut cell (fluid volume fraction f < 1) alpha is relative to the
+    fluid part: alpha/f. Liquid cells: phi < 0. Interior cells: uncut liquid
+    cells with all existing face neighbours liquid (where reseeding may add
+    particles).
 
 SourceFiles
     freeSurface.C
@@ -74,6 +76,9 @@ class freeSurface
         //- Number of liquid cells
         label nLiquid_;
 
+        //- Cell fluid fractions of the last update
+        const scalarField* cellFraction_;
+
 
 public:
 
@@ -84,8 +89,14 @@ public:
 
     // Member Functions
 
-        //- Rebuild alpha, phi and the liquid flags from the particles
-        void update(const picinParticles& particles);
+        //- Rebuild alpha, phi and the liquid flags from the particles.
+        //  cellFraction: fluid volume fraction of each cell (cut cells
+        //  hold their share of the particles)
+        void update
+        (
+            const picinParticles& particles,
+            const scalarField& cellFraction
+        );
 
         const scalarField& alpha() const { return alpha_; }
         const scalarField& phi() const { return phi_; }
@@ -103,8 +114,15 @@ public:
 
         scalar thetaMin() const { return thetaMin_; }
 
+        //- Water depth in the column of cells through p: the integral of
+        //  the water fraction (as written to alpha.water) along direction
+        //  up, multilinear between the neighbouring columns, as a wetted
+        //  length gauge measures it
+        scalar columnDepth(const point& p, const direction up) const;
+
         //- alpha.water of the mesh cells: 1 in interior cells, elsewhere
-        //  the particle volume fraction clipped to [0, 1]
+        //  the particle volume fraction clipped to [0, 1], times the fluid
+        //  fraction in cut cells
         void writeAlpha(volScalarField& alpha) const;
 };
 

@@ -262,6 +262,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
         dimensionedScalar(dimless, Zero),
         zeroGradientFvPatchScalarField::typeName
     ),
+    surfaceUpToDate_(false),
     CoMax_(0),
     CoMean_(0),
     cost_(0.0),
@@ -376,6 +377,11 @@ void Foam::picinSolver::setDeltaT()
 
 void Foam::picinSolver::updateSolids()
 {
+    if (models_.empty())
+    {
+        return;
+    }
+    U_.resetSolids();
     forAll(models_, i)
     {
         models_[i]->updateSolids(*this);
@@ -399,9 +405,21 @@ void Foam::picinSolver::particleToGrid()
 
 void Foam::picinSolver::reconstructSurface()
 {
+    if (surfaceUpToDate_)
+    {
+        return;
+    }
     startClock();
-    surface_.update(particles_);
+    surface_.update(particles_, U_.cellFraction());
+    surfaceUpToDate_ = true;
     stopClock(SURFACE);
+}
+
+
+const Foam::freeSurface& Foam::picinSolver::currentSurface()
+{
+    reconstructSurface();
+    return surface_;
 }
 
 
@@ -463,6 +481,7 @@ void Foam::picinSolver::advectParticles()
 {
     startClock();
     particles_.advect(U_, mesh_.time().deltaTValue(), advectionOrder_);
+    surfaceUpToDate_ = false;
     stopClock(ADVECTION);
 }
 
@@ -470,12 +489,15 @@ void Foam::picinSolver::advectParticles()
 void Foam::picinSolver::reseedParticles()
 {
     startClock();
-    particles_.sortByCell();
-    particles_.reseed(surface_.interior(), U_);
+    // Models that act on the advected particles (solids pushing them out,
+    // relaxation zones) first, then the particle count per cell
     forAll(models_, i)
     {
         models_[i]->endStep(*this);
     }
+    particles_.sortByCell();
+    particles_.reseed(surface_.interior(), U_);
+    surfaceUpToDate_ = false;
     ++nSteps_;
     particleSteps_ += particles_.size();
     stopClock(OTHER);
@@ -510,7 +532,7 @@ void Foam::picinSolver::write()
     }
 
     U_.reconstruct(Uc_);
-    surface_.writeAlpha(alpha_);
+    currentSurface().writeAlpha(alpha_);
 
     const vectorField& C = mesh_.C().primitiveField();
     const scalarField& p = p_.primitiveField();

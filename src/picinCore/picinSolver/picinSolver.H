@@ -147,6 +147,9 @@ private:
         //- Per particle PIC weight (only when a model asks)
         scalarField picWeight_;
 
+        //- Has the surface been rebuilt since the particles last moved?
+        bool surfaceUpToDate_;
+
         //- Courant numbers of the particles at the start of the step
         scalar CoMax_;
         scalar CoMean_;
@@ -203,7 +206,15 @@ public:
             const picinParticles& particles() const { return particles_; }
             faceVelocity& U() { return U_; }
             const faceVelocity& U() const { return U_; }
+            //- The surface of the last reconstruction
             const freeSurface& surface() const { return surface_; }
+
+            //- The surface of the particles as they are now (rebuilt if
+            //  they moved; the next step then reuses it)
+            const freeSurface& currentSurface();
+
+            //- Particles were moved by a model: the surface is stale
+            void particlesMoved() { surfaceUpToDate_ = false; }
             const volScalarField& p() const { return p_; }
             scalar CoMax() const { return CoMax_; }
 

@@ -125,6 +125,30 @@ def test_gauge_file(tmp):
     check("read_gauges_format", ok,
           "tabs/blanks, restart segment wins, truncated line dropped; "
           "t = %s" % t)
+    # picinFoam waveGauges header (src/picinFunctionObjects/waveGauges),
+    # restarted run: postProcessing/NAME/<startTime>/surfaceElevation.dat
+    fo = os.path.join(tmp, "postProcessing", "gauges")
+    for d, rows in (("0", "0.01\t0.001\t0.002\n0.02\t0.003\t0.004\n"
+                          "0.03\t0.005\t0.006\n"),
+                    ("0.025", "0.025\t0.007\t0.008\n0.035\t0.009\t0.01\n")):
+        os.makedirs(os.path.join(fo, d))
+        with open(os.path.join(fo, d, "surfaceElevation.dat"), "w") as f:
+            f.write("# Wave gauges: surface elevation (m) above the still "
+                    "water level\n"
+                    "# Gauge 0 (7.5 0 0.0125) still water depth 2.5 (at "
+                    "time 0)\n"
+                    "# Gauge 1 (7.9 0 0.0125) still water depth 2.4875 (at "
+                    "time 0)\n"
+                    "# Vertical: z, floor of the grid at 0\n"
+                    "# Time          \tgauge0         \tgauge1\n" + rows)
+    t, eta, pos, meta = wa.read_gauges(fo, return_meta=True)
+    ok = (np.allclose(t, [0.01, 0.02, 0.025, 0.035])
+          and np.allclose(eta[:, 1], [0.002, 0.004, 0.008, 0.01])
+          and np.allclose(pos[:, 0], [7.5, 7.9]) and meta["swl"] is None
+          and np.allclose(meta["still_depth"], [2.5, 2.4875]))
+    check("read_gauges_picinFoam_dir", ok,
+          "waveGauges header, two start-time directories joined; t = %s"
+          % t)
     q = os.path.join(tmp, "g2.dat")
     wa.write_gauges(q, t, eta, pos, 2.5)
     t2, e2, p2 = wa.read_gauges(q)

@@ -33,6 +33,7 @@ linear theory by ``phase/omega`` seconds.
 API
 ---
     read_gauges(path) -> t[nt], eta[nt, ng], positions[ng, 3]
+        (path: a file, or postProcessing/NAME to join restarts)
     write_gauges(path, t, eta, positions, swl, source=None)
     wavenumber(omega, h, g=9.81)
     wavelength(omega, h, g=9.81), group_velocity(omega, k, h)
@@ -91,6 +92,14 @@ G = 9.81
 _gauge_re = re.compile(
     r"^#\s*Gauge\s+(\d+)\s*\(\s*([^\s()]+)\s+([^\s()]+)\s+([^\s()]+)\s*\)")
 _swl_re = re.compile(r"still water level\s+([-+0-9.eE]+)")
+_depth_re = re.compile(r"still water depth\s+([-+0-9.eE]+)")
+
+
+def _float_or_nan(s):
+    try:
+        return float(s)
+    except ValueError:
+        return float("nan")
 
 
 # --------------------------------------------------------------------------
@@ -105,19 +114,10 @@ def _open_text(path):
     return open(path, "r")
 
 
-def read_gauges(path, return_meta=False):
-    """Read a gauge file.
-
-    Returns (t[nt], eta[nt, ng], positions[ng, 3]); with return_meta=True a
-    fourth item, a dict {"swl": still water level or None, "comments": [..]}.
-
-    Rows with the wrong number of columns (a truncated last line) or a
-    non-numeric entry are skipped. If time goes backwards (a run restarted
-    and appended to the same file), the later segment wins: earlier rows
-    with t >= the restart time are dropped. Positions missing from the
-    header are NaN.
-    """
-    comments, rows = [], []
+def _read_rows(path, comments, rows):
+    """Append the comment lines and numeric rows of one gauge file; rows
+    with a column count different from the file's first row (a truncated
+    last line) or a non-numeric entry are skipped."""
     ncol = None
     with _open_text(path) as f:
         for line in f:
@@ -127,9 +127,8 @@ def read_gauges(path, return_meta=False):
             if s.startswith("#"):
                 comments.append(s)
                 continue
-            parts = s.split()
             try:
-                vals = [float(p) for p in parts]
+                vals = [float(p) for p in s.split()]
             except ValueError:
                 continue
             if ncol is None:
@@ -137,6 +136,51 @@ def read_gauges(path, return_meta=False):
             if len(vals) != ncol:
                 continue
             rows.append(vals)
+
+
+def _gauge_files(path):
+    """A gauge file, or every <startTime>/*.dat of a function-object
+    directory (postProcessing/NAME), in start-time order."""
+    if not os.path.isdir(path):
+        return [path]
+    num = re.compile(r"^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$")
+    files = []
+    for d in sorted((x for x in os.listdir(path) if num.match(x)),
+                    key=float):
+        dd = os.path.join(path, d)
+        if not os.path.isdir(dd):
+            continue
+        for fn in sorted(os.listdir(dd)):
+            if fn.endswith(".dat") or fn.endswith(".dat.gz"):
+                files.append(os.path.join(dd, fn))
+                break
+    if not files:
+        raise ValueError("%s: no <time>/*.dat gauge files" % path)
+    return files
+
+
+def read_gauges(path, return_meta=False):
+    """Read a gauge file, or a function-object output directory
+    (postProcessing/NAME: its <startTime>/*.dat files of restarted runs are
+    joined, the later file winning where they overlap).
+
+    Returns (t[nt], eta[nt, ng], positions[ng, 3]); with return_meta=True a
+    fourth item, a dict {"swl": the first "still water level X" of the
+    header or None, "still_depth": [ng] from "still water depth X" on the
+    gauge lines (NaN if absent), "comments": [...]}.
+
+    Rows with the wrong number of columns (a truncated last line) or a
+    non-numeric entry are skipped. If time goes backwards (a run restarted
+    and appended to the same file), the later segment wins: earlier rows
+    with t >= the restart time are dropped. Positions missing from the
+    header are NaN.
+    """
+    comments, rows = [], []
+    for fpath in _gauge_files(path):
+        _read_rows(fpath, comments, rows)
+    if rows:
+        ncol = len(rows[0])
+        rows = [r for r in rows if len(r) == ncol]
     if not rows:
         raise ValueError("%s: no data rows" % path)
     data = np.array(rows, dtype=float)
@@ -153,6 +197,7 @@ def read_gauges(path, return_meta=False):
     eta = data[:, 1:]
     ng = eta.shape[1]
     positions = np.full((ng, 3), np.nan)
+    depth = np.full(ng, np.nan)
     swl = None
     for c in comments:
         m = _gauge_re.match(c)
@@ -160,15 +205,15 @@ def read_gauges(path, return_meta=False):
             i = int(m.group(1))
             if 0 <= i < ng:
                 positions[i] = [float(m.group(j)) for j in (2, 3, 4)]
-            continue
+                md = _depth_re.search(c)
+                if md:
+                    depth[i] = _float_or_nan(md.group(1))
         m = _swl_re.search(c)
         if m and swl is None:
-            try:
-                swl = float(m.group(1))
-            except ValueError:
-                pass
+            swl = _float_or_nan(m.group(1))
     if return_meta:
-        return t, eta, positions, {"swl": swl, "comments": comments}
+        return t, eta, positions, {"swl": swl, "still_depth": depth,
+                                   "comments": comments}
     return t, eta, positions
 
 

@@ -3,7 +3,7 @@
 """Surge front and residual column of a dam-break case against Martin & Moyce.
 
     damBreakFront.py CASE [--a 0.05715] [--n2 2] [--field alpha.water]
-                          [--out FILE] [--plot PNG]
+                          [--out FILE] [--plot PNG] [--ref CASE2]
 
 Works on the ASCII output of interFoam or picinFoam (see foamCase.py). For
 every time directory holding the field:
@@ -19,6 +19,9 @@ The numerical series are interpolated linearly at the data times inside the
 simulated range. Summary lines at the end are "key value", e.g. "rmseZ 0.26";
 relative values are in % (RMSE relative to the last data point compared).
 Horizontal is x; vertical is the direction of constant/g.
+With --ref CASE2 (e.g. the other solver's twin on the same mesh), also prints
+the RMSE of Z and H between the two cases over their common time range
+(rmseZvsRef, rmseHvsRef; CASE2 interpolated at this case's times).
 """
 
 import argparse
@@ -108,6 +111,7 @@ def main(argv=None):
     ap.add_argument("--plot", nargs="?", const="damBreakFront.png",
                     help="write a PNG (default name damBreakFront.png)")
     ap.add_argument("--label", default=None, help="legend label for --plot")
+    ap.add_argument("--ref", help="second case to compare with")
     args = ap.parse_args(argv)
 
     case = FoamCase(args.case)
@@ -170,6 +174,27 @@ def main(argv=None):
     print("volumeDrift %.4g" % drift[-1])
     print("maxAbsVolumeDrift %.4g" % np.max(np.abs(drift)))
 
+    ref = None
+    if args.ref:
+        rcase = FoamCase(args.ref)
+        rres, rg = measure(rcase, args.field, args.alpha_min)
+        rt, rxf, rh, rvol = rres.T
+        ref = dict(T=n * rt * math.sqrt(rg / a), Z=rxf / a,
+                   tau=rt * math.sqrt(rg / a), H=rh / (args.n2 * a),
+                   label=os.path.basename(rcase.path.rstrip("/")))
+        common = (t >= rt.min() - 1e-12) & (t <= rt.max() + 1e-12)
+        if np.any(common):
+            dz = Z[common] - np.interp(T[common], ref["T"], ref["Z"])
+            dh = H[common] - np.interp(tau[common], ref["tau"], ref["H"])
+            print("# against %s" % rcase.path)
+            print("nTimesVsRef %d" % int(common.sum()))
+            print("rmseZvsRef %.4f" % math.sqrt(float(np.mean(dz**2))))
+            print("maxAbsDZvsRef %.4f" % float(np.max(np.abs(dz))))
+            print("rmseHvsRef %.4f" % math.sqrt(float(np.mean(dh**2))))
+        else:
+            print("rmseZvsRef nan")
+            ref = None
+
     if args.plot:
         import matplotlib
         matplotlib.use("Agg")
@@ -178,6 +203,8 @@ def main(argv=None):
         fig, ax = plt.subplots(1, 2, figsize=(10, 4))
         ax[0].plot(MM_T, MM_Z, "ko", mfc="none", label="Martin & Moyce (1952)")
         ax[0].plot(T, Z, "-", label=label)
+        if ref:
+            ax[0].plot(ref["T"], ref["Z"], "--", label=ref["label"])
         ax[0].set_xlabel(r"$T = n t \sqrt{g/a}$")
         ax[0].set_ylabel(r"$Z = x/a$")
         ax[0].set_title("surge front, $n^2$ = %g" % args.n2)
@@ -185,6 +212,8 @@ def main(argv=None):
         ax[0].grid(alpha=0.3)
         ax[1].plot(MM_TAU, MM_H, "ko", mfc="none", label="Martin & Moyce (1952)")
         ax[1].plot(tau, H, "-", label=label)
+        if ref:
+            ax[1].plot(ref["tau"], ref["H"], "--", label=ref["label"])
         ax[1].set_xlabel(r"$\tau = t \sqrt{g/a}$")
         ax[1].set_ylabel(r"$H = h/(n^2 a)$")
         ax[1].set_title("residual column")

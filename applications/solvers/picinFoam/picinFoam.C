@@ -61,6 +61,7 @@ int main(int argc, char *argv[])
         picin.project();
         picin.gridToParticle();
         picin.advectParticles();
+        picin.correctParticleDensity();
         picin.reseedParticles();
         picin.report();
 

@@ -273,6 +273,20 @@ void Foam::faceVelocity::constrain()
 }
 
 
+void Foam::faceVelocity::closeSolids()
+{
+    for (direction d = 0; d < 3; ++d)
+    {
+        scalarField& ud = u_[d];
+        const scalarField& A = open_[d];
+        forAll(ud, idx)
+        {
+            if (A[idx] < 1) ud[idx] *= A[idx];
+        }
+    }
+}
+
+
 void Foam::faceVelocity::addAcceleration(const vector& a, const scalar dt)
 {
     for (direction d = 0; d < 3; ++d)

@@ -149,6 +149,10 @@ public:
         //  partly open faces: u = A u + (1 - A) uSolid
         void constrain();
 
+        //- Scale partly open faces by their open fraction (solids at rest:
+        //  for displacement fields)
+        void closeSolids();
+
         //- Add a uniform acceleration times dt to the valid faces
         void addAcceleration(const vector& a, const scalar dt);
 

@@ -9,6 +9,7 @@ License
 
 #include "freeSurface.H"
 #include "picinParticles.H"
+#include "faceVelocity.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -37,7 +38,8 @@ Foam::freeSurface::freeSurface(const uniformGrid& grid, const dictionary& dict)
 void Foam::freeSurface::update
 (
     const picinParticles& particles,
-    const scalarField& cellFraction
+    const scalarField& cellFraction,
+    const faceVelocity* U
 )
 {
     const labelVector n(grid_.n());
@@ -90,12 +92,58 @@ void Foam::freeSurface::update
     cellFraction_ = &cellFraction;
     const scalar h = cmptMin(grid_.spacing());
     nLiquid_ = 0;
+    bool anyCut = false;
     forAll(alpha_, c)
     {
         const scalar f = cellFraction[c];
         alpha_[c] *= (f < 1 ? vp/max(f, 1e-3) : vp);
         phi_[c] = (0.5 - alpha_[c])*h;
-        liquid_[c] = f > 0 && phi_[c] < 0;
+        if (f < 1 && f > 0) anyCut = true;
+    }
+
+    // Cut cells (0 < f < 1): the kernel does not see their fluid part
+    // well (the centre may lie in the solid), so they take the level set
+    // of their uncut neighbours, weighted by the open fraction of the face
+    // between them
+    if (anyCut && U)
+    {
+        forAll(alpha_, c)
+        {
+            const scalar f = cellFraction[c];
+            if (!(f < 1 && f > 0)) continue;
+            const labelVector ijk(grid_.ijk(c));
+            scalar sw = 0, sphi = 0;
+            for (direction d = 0; d < 3; ++d)
+            {
+                if (!grid_.solved(d)) continue;
+                const label s = d == 0 ? sx : (d == 1 ? sy : sz);
+                const scalarField& A = U->open(d);
+                // Low neighbour through face (ijk), high through ijk + e_d
+                if (ijk[d] > 0 && cellFraction[c - s] >= 1)
+                {
+                    const scalar w = A[grid_.faceIndex(d, ijk)];
+                    sw += w;
+                    sphi += w*phi_[c - s];
+                }
+                if (ijk[d] < n[d] - 1 && cellFraction[c + s] >= 1)
+                {
+                    labelVector hi(ijk);
+                    hi[d] += 1;
+                    const scalar w = A[grid_.faceIndex(d, hi)];
+                    sw += w;
+                    sphi += w*phi_[c + s];
+                }
+            }
+            if (sw > 0)
+            {
+                phi_[c] = sphi/sw;
+            }
+        }
+    }
+
+    forAll(alpha_, c)
+    {
+        liquid_[c] = cellFraction[c] > 0 && phi_[c] < 0;
         if (liquid_[c]) ++nLiquid_;
     }
 

@@ -47,6 +47,7 @@ namespace Foam
 {
 
 class picinParticles;
+class faceVelocity;
 
 /*---------------------------------------------------------------------------*\
                         Class freeSurface Declaration
@@ -91,11 +92,14 @@ public:
 
         //- Rebuild alpha, phi and the liquid flags from the particles.
         //  cellFraction: fluid volume fraction of each cell (cut cells
-        //  hold their share of the particles)
+        //  hold their share of the particles); U gives the open fractions
+        //  of the faces, with which cut cells take their neighbours'
+        //  level set
         void update
         (
             const picinParticles& particles,
-            const scalarField& cellFraction
+            const scalarField& cellFraction,
+            const faceVelocity* U = nullptr
         );
 
         const scalarField& alpha() const { return alpha_; }

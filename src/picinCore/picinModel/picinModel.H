@@ -44,10 +44,32 @@ class picinSolver;
 
 class picinModel
 {
+    // Private Data
+
+        //- The solver this model acts in (null when detached)
+        picinSolver* solver_;
+
+        friend class picinSolver;
+
+
 public:
 
-    //- Destructor
-    virtual ~picinModel() = default;
+    // Constructors
+
+        picinModel() : solver_(nullptr) {}
+
+        picinModel(const picinModel&) = delete;
+        void operator=(const picinModel&) = delete;
+
+
+    //- Destructor: leaves the solver if it is still there
+    virtual ~picinModel();
+
+
+    // Member Functions
+
+        //- Act in this solver's steps from now on
+        void attach(picinSolver& solver);
 
 
     // Member Functions

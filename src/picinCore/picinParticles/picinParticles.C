@@ -32,6 +32,14 @@ Foam::picinParticles::picinParticles
     jitter_(dict.getOrDefault<scalar>("jitter", 0.5)),
     minPerCell_(dict.getOrDefault<label>("minParticlesPerCell", -1)),
     maxPerCell_(dict.getOrDefault<label>("maxParticlesPerCell", -1)),
+    reseed_
+    (
+        dict.getOrDefault<bool>
+        (
+            "reseed",
+            dict.getOrDefault<scalar>("densityCorrection", 0.5) <= 0
+        )
+    ),
     rnd_(dict.getOrDefault<label>("seed", 1234)),
     affine_(false),
     nClamped_(0),
@@ -210,6 +218,17 @@ void Foam::picinParticles::advect
 }
 
 
+void Foam::picinParticles::displace(const faceVelocity& D)
+{
+    forAll(x_, i)
+    {
+        point x(x_[i] + D.interpolate(x_[i]));
+        cell_[i] = locate(x, x_[i]);
+        x_[i] = x;
+    }
+}
+
+
 void Foam::picinParticles::updateCells()
 {
     forAll(x_, i)
@@ -274,6 +293,10 @@ void Foam::picinParticles::reseed
 {
     nAdded_ = 0;
     nRemoved_ = 0;
+    if (!reseed_)
+    {
+        return;
+    }
 
     const vector& h = grid_.spacing();
     const label nOld = x_.size();

@@ -26,6 +26,8 @@ Description
         jitter              0.5;        // random offset, fraction of the
                                         // sub-cell size (0: regular)
         seed                1234;       // random seed of the jitter
+        reseed              false;      // default: only without the
+                                        // density correction (picinSolver)
         minParticlesPerCell 1;          // refill interior cells below this
                                         // to max(min, N/2); defaults N/4, 2N
         maxParticlesPerCell 8;          // thin out interior cells above this
@@ -75,6 +77,9 @@ class picinParticles
         //- Reseeding bounds
         label minPerCell_;
         label maxPerCell_;
+
+        //- Reseed at all?
+        bool reseed_;
 
         //- Random numbers for jitter and reseeding
         Random rnd_;
@@ -189,6 +194,9 @@ public:
                 const label order
             );
 
+            //- Move every particle by the displacement field D
+            void displace(const faceVelocity& D);
+
             //- Recompute the cell of every particle (after moving them)
             void updateCells();
 
@@ -206,6 +214,9 @@ public:
 
             //- Append a particle
             inline void append(const point& x, const vector& u);
+
+            //- Move particle i to x (e.g. pushed by a solid) and relocate it
+            inline void moveTo(const label i, const point& x);
 
             //- Largest |u_d|/h_d and the mean over particles
             void courantRates(scalar& maxRate, scalar& meanRate) const;
@@ -301,6 +312,14 @@ inline void picinParticles::append(const point& x, const vector& u)
     point xx(x);
     cell_.append(locate(xx, x));
     x_.last() = xx;
+}
+
+
+inline void picinParticles::moveTo(const label i, const point& x)
+{
+    point xx(x);
+    cell_[i] = locate(xx, x_[i]);
+    x_[i] = xx;
 }
 
 

@@ -201,6 +201,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     maxDeltaT_(GREAT),
     advectionOrder_(2),
     nExtrapolate_(getOrDefault<label>("extrapolationLayers", -1)),
+    densityRelax_(getOrDefault<scalar>("densityCorrection", 0.5)),
     particles_(grid_, *this),
     U_(grid_),
     surface_(grid_, *this),
@@ -263,6 +264,20 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
         zeroGradientFvPatchScalarField::typeName
     ),
     surfaceUpToDate_(false),
+    q_
+    (
+        IOobject
+        (
+            "qDensity",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedScalar(dimArea, Zero),
+        zeroGradientFvPatchScalarField::typeName
+    ),
     CoMax_(0),
     CoMean_(0),
     cost_(0.0),
@@ -288,6 +303,13 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
             << exit(FatalIOError);
     }
 
+    if (densityRelax_ < 0 || densityRelax_ > 1)
+    {
+        FatalIOErrorInFunction(*this)
+            << "densityCorrection " << densityRelax_
+            << " out of range [0, 1]" << exit(FatalIOError);
+    }
+
     if (nExtrapolate_ < 0)
     {
         nExtrapolate_ = label(ceil(maxCo_)) + 3;
@@ -308,7 +330,35 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
 }
 
 
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
+
+Foam::picinSolver::~picinSolver()
+{
+    forAll(models_, i)
+    {
+        models_[i]->solver_ = nullptr;
+    }
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::picinSolver& Foam::picinSolver::New
+(
+    const objectRegistry& obr,
+    const dictionary& dict
+)
+{
+    if (!obr.foundObject<picinSolver>("picinProperties"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Function object " << dict.dictName() << " needs the"
+            << " picinFoam solver (no picinSolver registered)"
+            << exit(FatalIOError);
+    }
+    return obr.lookupObjectRef<picinSolver>("picinProperties");
+}
+
 
 void Foam::picinSolver::addModel(picinModel& model)
 {
@@ -359,6 +409,24 @@ void Foam::picinSolver::setDeltaT()
 
     Info<< "Courant Number mean: " << CoMean_ << " max: " << CoMax_ << endl;
 
+    if (debug)
+    {
+        // Where the fastest particle is
+        const vector& rh = grid_.rSpacing();
+        label iMax = -1;
+        scalar rMax = -1;
+        forAll(particles_.u(), i)
+        {
+            const scalar r = cmptMax(cmptMultiply(cmptMag(particles_.u()[i]), rh));
+            if (r > rMax) { rMax = r; iMax = i; }
+        }
+        if (iMax >= 0)
+        {
+            Info<< "    fastest particle at " << particles_.x()[iMax]
+                << " velocity " << particles_.u()[iMax] << endl;
+        }
+    }
+
     if (adjustTimeStep_)
     {
         const scalar maxDeltaFact = maxCo_/(CoMax_ + SMALL);
@@ -386,6 +454,8 @@ void Foam::picinSolver::updateSolids()
     {
         models_[i]->updateSolids(*this);
     }
+    // The liquid cells depend on the cut cells: rebuild the surface
+    surfaceUpToDate_ = false;
 }
 
 
@@ -410,7 +480,7 @@ void Foam::picinSolver::reconstructSurface()
         return;
     }
     startClock();
-    surface_.update(particles_, U_.cellFraction());
+    surface_.update(particles_, U_.cellFraction(), &U_);
     surfaceUpToDate_ = true;
     stopClock(SURFACE);
 }
@@ -486,6 +556,26 @@ void Foam::picinSolver::advectParticles()
 }
 
 
+void Foam::picinSolver::correctParticleDensity()
+{
+    if (densityRelax_ <= 0)
+    {
+        return;
+    }
+    reconstructSurface();
+
+    startClock();
+    // The face velocities are not needed any more this step: their arrays
+    // carry the displacement
+    projection_.solveDensity(U_, surface_, q_, densityRelax_);
+    U_.extrapolate(2);
+    U_.closeSolids();
+    particles_.displace(U_);
+    surfaceUpToDate_ = false;
+    stopClock(DENSITY);
+}
+
+
 void Foam::picinSolver::reseedParticles()
 {
     startClock();
@@ -552,7 +642,10 @@ void Foam::picinSolver::writeCost(Ostream& os) const
     if (!nSteps_) return;
 
     static const char* names[NPHASES] =
-        {"transfer", "surface", "pressure", "advection", "other"};
+        {
+            "transfer", "surface", "pressure", "advection",
+            "density correction", "other"
+        };
 
     double total = 0;
     forAll(cost_, i) total += cost_[i];

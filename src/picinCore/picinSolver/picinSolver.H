@@ -22,6 +22,7 @@ Description
       project()            pressure Poisson equation with ghost-fluid p = 0
       gridToParticle()     FLIP/PIC blend or APIC
       advectParticles()    RK2/RK3 in the divergence-free field
+      correctParticleDensity()  displace particles towards uniform density
       reseedParticles()    keep particles per cell within bounds
       write()              U, p, p_rgh, alpha.water and the cloud
 
@@ -39,6 +40,7 @@ Description
         minParticlesPerCell 2;
         maxParticlesPerCell 16;
         extrapolationLayers 4;
+        densityCorrection   0.5;        // relaxation factor, 0: off
         thetaMin            0.01;       // smallest ghost-fluid fraction
         phase               water;      // seeds from 0/alpha.water
         cloudName           particles;
@@ -84,7 +86,10 @@ class picinSolver
 public:
 
     //- Phases of a step whose cost is reported
-    enum phase { TRANSFER, SURFACE, PRESSURE, ADVECTION, OTHER, NPHASES };
+    enum phase
+    {
+        TRANSFER, SURFACE, PRESSURE, ADVECTION, DENSITY, OTHER, NPHASES
+    };
 
 
 private:
@@ -117,6 +122,9 @@ private:
         //- Extrapolation layers
         label nExtrapolate_;
 
+        //- Relaxation factor of the particle density correction (0: off)
+        scalar densityRelax_;
+
         //- Particles
         picinParticles particles_;
 
@@ -140,6 +148,9 @@ private:
         volScalarField p_;
         volScalarField p_rgh_;
         volScalarField alpha_;
+
+        //- Potential of the particle density correction
+        volScalarField q_;
 
         //- Models acting inside the step
         DynamicList<picinModel*> models_;
@@ -189,8 +200,8 @@ public:
         explicit picinSolver(fvMesh& mesh);
 
 
-    //- Destructor
-    virtual ~picinSolver() = default;
+    //- Destructor: detaches the models
+    virtual ~picinSolver();
 
 
     // Member Functions
@@ -199,6 +210,14 @@ public:
 
             const fvMesh& mesh() const { return mesh_; }
             const uniformGrid& grid() const { return grid_; }
+
+            //- The picinSolver of a mesh; FatalIOError naming dict when
+            //  the case is not run by picinFoam
+            static picinSolver& New
+            (
+                const objectRegistry& obr,
+                const dictionary& dict
+            );
             const vector& g() const { return g_; }
             scalar rho() const { return rho_; }
             scalar nu() const { return nu_; }
@@ -240,6 +259,7 @@ public:
             void project();
             void gridToParticle();
             void advectParticles();
+            void correctParticleDensity();
             void reseedParticles();
 
             //- Print the step's particle line

@@ -70,14 +70,12 @@ void Foam::pressureProjection::divergence
 }
 
 
-Foam::solverPerformance Foam::pressureProjection::solve
+void Foam::pressureProjection::assemble
 (
-    faceVelocity& U,
-    const freeSurface& surface,
-    volScalarField& p,
-    const scalar rho,
-    const scalar dt
-)
+    fvScalarMatrix& eqn,
+    const faceVelocity& U,
+    const freeSurface& surface
+) const
 {
     const fvMesh& mesh = grid_.mesh();
     const labelUList& own = mesh.owner();
@@ -85,17 +83,11 @@ Foam::solverPerformance Foam::pressureProjection::solve
     const List<bool>& liquid = surface.liquid();
     const vector& rh = grid_.rSpacing();
 
-    divergence(U, div_);
-
-    fvScalarMatrix pEqn(p, p.dimensions()/dimArea);
-    scalarField& diag = pEqn.diag();
-    scalarField& upper = pEqn.upper();
-    scalarField& source = pEqn.source();
+    scalarField& diag = eqn.diag();
+    scalarField& upper = eqn.upper();
     diag = 0;
     upper = 0;
-    source = 0;
 
-    // Face couplings
     forAll(own, facei)
     {
         const label d = faceDir_[facei];
@@ -116,6 +108,7 @@ Foam::solverPerformance Foam::pressureProjection::solve
         }
         else if (lo)
         {
+            // Ghost fluid: p = 0 at the fraction theta towards the air
             diag[own[facei]] += c/surface.theta(o, n);
         }
         else if (ln)
@@ -124,56 +117,78 @@ Foam::solverPerformance Foam::pressureProjection::solve
         }
     }
 
-    // Sources; p = 0 outside the liquid
-    const scalar rhoByDt = rho/dt;
+    // Unknowns outside the liquid (and liquid cells without any open face)
+    // are fixed at zero by a unit diagonal
     forAll(diag, celli)
     {
-        const label c = grid_.cellIndex(celli);
-        if (liquid[c] && diag[celli] > 0)
-        {
-            source[celli] = -rhoByDt*div_[c];
-        }
-        else
+        if (!liquid[grid_.cellIndex(celli)] || diag[celli] <= 0)
         {
             diag[celli] = 1;
-            source[celli] = 0;
+            eqn.source()[celli] = 0;
         }
     }
+}
 
-    // Liquid cells whose every coupling was removed (e.g. a liquid cell
-    // boxed in by walls) keep p = 0 by the unit diagonal above.
 
-    // Solver settings of p in system/fvSolution; an interFoam case's p_rgh
-    // settings are used when there are none for p
+Foam::solverPerformance Foam::pressureProjection::solveMatrix
+(
+    fvScalarMatrix& eqn,
+    const volScalarField& psi,
+    const word& fallback
+) const
+{
+    const fvMesh& mesh = grid_.mesh();
+
+    // Solver settings in system/fvSolution: those of psi, else fallback
+    // (picinFoam's p), else p_rgh (an interFoam case)
     const dictionary& solvers = mesh.solutionDict().subDict("solvers");
-    const word solverName
-    (
-        !solvers.found(p.name()) && solvers.found("p_rgh")
-      ? word("p_rgh")
-      : p.name()
-    );
-    solverPerformance perf = pEqn.solve(mesh.solverDict(solverName));
+    word solverName(psi.name());
+    if (!solvers.found(solverName))
+    {
+        if (solvers.found(fallback)) solverName = fallback;
+        else if (solvers.found("p_rgh")) solverName = "p_rgh";
+    }
+    solverPerformance perf = eqn.solve(mesh.solverDict(solverName));
 
-    if (!std::isfinite(perf.initialResidual()) || !std::isfinite(gSum(p)))
+    if
+    (
+        !std::isfinite(perf.initialResidual())
+     || !std::isfinite(gSum(psi.primitiveField()))
+    )
     {
         FatalErrorInFunction
-            << "The pressure solution is not finite (initial residual "
-            << perf.initialResidual() << ")" << nl
+            << "The solution of " << psi.name() << " is not finite (initial"
+            << " residual " << perf.initialResidual() << ") at time "
+            << mesh.time().timeName() << nl
             << "    The solution has diverged: reduce maxCo or maxDeltaT in"
             << " system/controlDict" << exit(FatalError);
     }
+    return perf;
+}
 
-    // Structured pressure; zero outside the liquid
-    const scalarField& pi = p.primitiveField();
+
+void Foam::pressureProjection::correctFaces
+(
+    faceVelocity& U,
+    const freeSurface& surface,
+    const volScalarField& psi,
+    const scalar factor
+)
+{
+    const List<bool>& liquid = surface.liquid();
+    const vector& rh = grid_.rSpacing();
+
+    // Structured values; zero outside the liquid
+    const scalarField& pi = psi.primitiveField();
     forAll(pS_, c)
     {
         const label celli = grid_.cellLabel(c);
         pS_[c] = (celli >= 0 && liquid[c]) ? pi[celli] : 0;
     }
 
-    // Velocity correction on open faces next to liquid
+    // u -= factor grad(psi) on open faces next to liquid, ghost fluid at
+    // the surface
     const labelVector n(grid_.n());
-    const scalar dtByRho = dt/rho;
     for (direction d = 0; d < 3; ++d)
     {
         if (!grid_.solved(d)) continue;
@@ -197,21 +212,113 @@ Foam::solverPerformance Foam::pressureProjection::solve
             const bool lHi = liquid[hi];
             if (!lLo && !lHi) continue;
 
-            scalar gradp;
+            scalar grad;
             if (lLo && lHi)
             {
-                gradp = (pS_[hi] - pS_[lo])*rh[d];
+                grad = (pS_[hi] - pS_[lo])*rh[d];
             }
             else if (lLo)
             {
-                gradp = -pS_[lo]*rh[d]/surface.theta(lo, hi);
+                grad = -pS_[lo]*rh[d]/surface.theta(lo, hi);
             }
             else
             {
-                gradp = pS_[hi]*rh[d]/surface.theta(hi, lo);
+                grad = pS_[hi]*rh[d]/surface.theta(hi, lo);
             }
-            u[idx] -= dtByRho*gradp;
+            u[idx] -= factor*grad;
             valid[idx] = true;
+        }
+    }
+}
+
+
+Foam::solverPerformance Foam::pressureProjection::solve
+(
+    faceVelocity& U,
+    const freeSurface& surface,
+    volScalarField& p,
+    const scalar rho,
+    const scalar dt
+)
+{
+    const List<bool>& liquid = surface.liquid();
+
+    divergence(U, div_);
+
+    fvScalarMatrix pEqn(p, p.dimensions()/dimArea);
+    scalarField& source = pEqn.source();
+    const scalar rhoByDt = rho/dt;
+    forAll(source, celli)
+    {
+        const label c = grid_.cellIndex(celli);
+        source[celli] = liquid[c] ? -rhoByDt*div_[c] : 0;
+    }
+    assemble(pEqn, U, surface);
+
+    const solverPerformance perf = solveMatrix(pEqn, p, "p");
+
+    correctFaces(U, surface, p, dt/rho);
+
+    return perf;
+}
+
+
+Foam::solverPerformance Foam::pressureProjection::solveDensity
+(
+    faceVelocity& D,
+    const freeSurface& surface,
+    volScalarField& q,
+    const scalar relax
+)
+{
+    // Laplacian(q) = relax (alpha - 1) in the liquid, q = 0 at the surface:
+    // the displacement grad(q) spreads overfull cells and fills depleted
+    // ones (Kugelstadt et al. 2019). Surface cells are only relieved of
+    // excess: their partial filling is the surface itself.
+    const List<bool>& liquid = surface.liquid();
+    const List<bool>& interior = surface.interior();
+    const scalarField& alpha = surface.alpha();
+
+    const faceVelocity& U = D;
+    fvScalarMatrix qEqn(q, q.dimensions()/dimArea);
+    scalarField& source = qEqn.source();
+    forAll(source, celli)
+    {
+        const label c = grid_.cellIndex(celli);
+        scalar s = 0;
+        if (U.cellFraction()[c] < 1)
+        {
+            // Cut cells: their particle share is only approximate
+        }
+        else if (interior[c])
+        {
+            s = alpha[c] - 1;
+        }
+        else if (liquid[c])
+        {
+            s = max(alpha[c] - 1, scalar(0));
+        }
+        source[celli] = -relax*s;
+    }
+    assemble(qEqn, D, surface);
+
+    const solverPerformance perf = solveMatrix(qEqn, q, "p");
+
+    // D holds the displacement grad(q): u - (-1) grad(q) from zero
+    for (direction d = 0; d < 3; ++d)
+    {
+        D.u(d) = 0;
+    }
+    correctFaces(D, surface, q, -1);
+
+    // At most a quarter cell per correction
+    for (direction d = 0; d < 3; ++d)
+    {
+        const scalar dMax = 0.25*grid_.spacing()[d];
+        scalarField& dd = D.u(d);
+        forAll(dd, idx)
+        {
+            dd[idx] = min(max(dd[idx], -dMax), dMax);
         }
     }
 

@@ -80,6 +80,35 @@ public:
         //- Divergence of the face flux per structured cell
         void divergence(const faceVelocity& U, scalarField& div) const;
 
+        //- The matrix of the Poisson equation on the liquid (couplings,
+        //  ghost-fluid diagonal, unit rows outside); the source must be
+        //  set before (it is zeroed outside the liquid)
+        void assemble
+        (
+            fvScalarMatrix& eqn,
+            const faceVelocity& U,
+            const freeSurface& surface
+        ) const;
+
+        //- Solve with the settings of psi (or fallback) in fvSolution;
+        //  FatalError on a non-finite solution
+        solverPerformance solveMatrix
+        (
+            fvScalarMatrix& eqn,
+            const volScalarField& psi,
+            const word& fallback
+        ) const;
+
+        //- u -= factor grad(psi) on the open faces next to liquid (ghost
+        //  fluid at the surface); those faces become valid, others not
+        void correctFaces
+        (
+            faceVelocity& U,
+            const freeSurface& surface,
+            const volScalarField& psi,
+            const scalar factor
+        );
+
         //- Assemble and solve for p, then correct U. Returns the solver
         //  performance.
         solverPerformance solve
@@ -89,6 +118,17 @@ public:
             volScalarField& p,
             const scalar rho,
             const scalar dt
+        );
+
+        //- Particle density correction: solve Laplacian(q) = relax
+        //  (alpha - 1) with q = 0 at the surface and put the displacement
+        //  grad(q) on the faces of D (valid next to liquid)
+        solverPerformance solveDensity
+        (
+            faceVelocity& D,
+            const freeSurface& surface,
+            volScalarField& q,
+            const scalar relax
         );
 
         //- Largest |div u| h over liquid cells (after projection: ~ the

@@ -1,0 +1,568 @@
+/*---------------------------------------------------------------------------*\
+  picinFoam: full-particle PIC/FLIP for coastal engineering on OpenFOAM
+  Copyright (C) 2026 picinFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of picinFoam, distributed under the terms of the GNU
+    General Public License, version 3 or (at your option) any later version.
+\*---------------------------------------------------------------------------*/
+
+#include "pistonWaveMaker.H"
+#include "picinSolver.H"
+#include "waveTheory.H"
+#include "mathematicalConstants.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(pistonWaveMaker, 0);
+    addToRunTimeSelectionTable(functionObject, pistonWaveMaker, dictionary);
+}
+}
+
+const Foam::Enum<Foam::functionObjects::pistonWaveMaker::theoryType>
+Foam::functionObjects::pistonWaveMaker::theoryNames
+({
+    { theoryType::LINEAR, "linear" },
+    { theoryType::SECONDORDER, "secondOrder" },
+    { theoryType::TIMESERIES, "timeSeries" },
+});
+
+const Foam::Enum<Foam::functionObjects::pistonWaveMaker::rampType>
+Foam::functionObjects::pistonWaveMaker::rampNames
+({
+    { rampType::NONE, "none" },
+    { rampType::PERIODS, "periods" },
+    { rampType::TIME, "time" },
+});
+
+
+namespace Foam
+{
+
+//- Grid axis from a word (x, y or z); FatalIOError naming the entry
+static direction readAxis(const dictionary& dict, const word& key)
+{
+    const word a(dict.getOrDefault<word>(key, "x"));
+    if (a == "x") return 0;
+    if (a == "y") return 1;
+    if (a == "z") return 2;
+    FatalIOErrorInFunction(dict)
+        << key << " " << a << " is not x, y or z" << exit(FatalIOError);
+    return 0;
+}
+
+} // End namespace Foam
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::functionObjects::pistonWaveMaker::ramp
+(
+    const scalar t,
+    scalar& f,
+    scalar& df
+) const
+{
+    f = 1;
+    df = 0;
+    const scalar T = constant::mathematical::twoPi/omega_;
+    switch (ramp_)
+    {
+        case NONE:
+            break;
+
+        case TIME:
+            if (t < rampTime_)
+            {
+                f = t/rampTime_;
+                df = 1/rampTime_;
+            }
+            break;
+
+        case PERIODS:
+            if (t < T)
+            {
+                f = t/T;
+                df = 1/T;
+            }
+            else if (nWaves_ > 0 && t >= nWaves_*T)
+            {
+                if (t < (nWaves_ + 1)*T)
+                {
+                    f = 1 - (t - nWaves_*T)/T;
+                    df = -1/T;
+                }
+                else
+                {
+                    f = 0;
+                }
+            }
+            break;
+    }
+}
+
+
+Foam::scalar Foam::functionObjects::pistonWaveMaker::X0(const scalar t) const
+{
+    switch (theory_)
+    {
+        case LINEAR:
+            return 0.5*H_/C_*sin(omega_*t);
+        case SECONDORDER:
+            return 0.5*H_/C_*sin(omega_*t) + e2_*sin(2*omega_*t);
+        case TIMESERIES:
+            return displacement_->value(t);
+    }
+    return 0;
+}
+
+
+Foam::scalar Foam::functionObjects::pistonWaveMaker::displacement
+(
+    const scalar t
+) const
+{
+    const scalar tr = t - t0_;
+    if (tr <= 0)
+    {
+        return theory_ == TIMESERIES ? displacement_->value(0) : 0;
+    }
+    if (theory_ == TIMESERIES)
+    {
+        return displacement_->value(tr);
+    }
+    scalar f, df;
+    ramp(tr, f, df);
+    return f*X0(tr);
+}
+
+
+Foam::scalar Foam::functionObjects::pistonWaveMaker::velocity
+(
+    const scalar t
+) const
+{
+    const scalar tr = t - t0_;
+    if (tr <= 0)
+    {
+        return 0;
+    }
+    if (theory_ == TIMESERIES)
+    {
+        const scalar dt = 1e-6*max(scalar(1), tr);
+        return
+            (displacement_->value(tr + dt) - displacement_->value(tr - dt))
+           /(2*dt);
+    }
+    scalar f, df;
+    ramp(tr, f, df);
+    scalar dX = 0.5*H_/C_*omega_*cos(omega_*tr);
+    if (theory_ == SECONDORDER)
+    {
+        dX += 2*omega_*e2_*cos(2*omega_*tr);
+    }
+    return df*X0(tr) + f*dX;
+}
+
+
+Foam::scalar Foam::functionObjects::pistonWaveMaker::maxSpeed() const
+{
+    if (theory_ == TIMESERIES)
+    {
+        // Sample the series over the run
+        const Time& rt = time_;
+        const scalar t1 = rt.endTime().value();
+        scalar u = 0;
+        const label n = 4000;
+        for (label i = 0; i <= n; ++i)
+        {
+            const scalar t = rt.startTime().value() + i*(t1 - rt.startTime().value())/n;
+            u = max(u, mag(velocity(t)));
+        }
+        return u;
+    }
+    const scalar T = constant::mathematical::twoPi/omega_;
+    scalar a = 0.5*H_/C_;
+    if (theory_ == SECONDORDER) a += mag(e2_);
+    scalar u = omega_*(0.5*H_/C_ + 2*mag(e2_));
+    if (ramp_ == PERIODS) u += a/T;
+    if (ramp_ == TIME) u += a/rampTime_;
+    return u;
+}
+
+
+void Foam::functionObjects::pistonWaveMaker::cutGrid
+(
+    const scalar xp,
+    const scalar up
+)
+{
+    faceVelocity& U = picin_.U();
+    const uniformGrid& grid = picin_.grid();
+    const direction a = axis_;
+    const scalar o = grid.localOrigin()[a];
+    const scalar h = grid.spacing()[a];
+    const labelVector n(grid.n());
+
+    // Last face index along the axis lying behind (or on) the paddle
+    const label iBehind = label(floor((xp - o)/h));
+    if (iBehind < 0)
+    {
+        return;
+    }
+
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (!grid.solved(d)) continue;
+
+        scalarField& A = U.open(d);
+        scalarField& us = U.uSolid(d);
+        const labelVector nf(grid.nFaces(d));
+
+        labelVector lo(Zero), hi(nf - labelVector::one);
+        if (d == a)
+        {
+            hi[a] = min(iBehind, nf[a] - 1);
+        }
+        else
+        {
+            hi[a] = min(iBehind, n[a] - 1);
+        }
+
+        labelVector c;
+        for (c.z() = lo.z(); c.z() <= hi.z(); ++c.z())
+        {
+            for (c.y() = lo.y(); c.y() <= hi.y(); ++c.y())
+            {
+                for (c.x() = lo.x(); c.x() <= hi.x(); ++c.x())
+                {
+                    const label idx = grid.faceIndex(d, c);
+                    if (d == a)
+                    {
+                        // Behind the paddle: closed, moving with it
+                        A[idx] = 0;
+                        us[idx] = up;
+                    }
+                    else
+                    {
+                        // Across the axis: open where the fluid is
+                        const scalar fluid =
+                            min(max((o + (c[a] + 1)*h - xp)/h, 0.0), 1.0);
+                        A[idx] = max(A[idx] - (1 - fluid), 0.0);
+                    }
+                }
+            }
+        }
+    }
+
+    // Fluid fraction of the cells behind and at the paddle
+    scalarField& cf = U.cellFraction();
+    labelVector c;
+    const label iMax = min(iBehind, n[a] - 1);
+    for (c.z() = 0; c.z() < n.z(); ++c.z())
+    {
+        for (c.y() = 0; c.y() < n.y(); ++c.y())
+        {
+            for (c.x() = 0; c.x() < n.x(); ++c.x())
+            {
+                if (c[a] > iMax) continue;
+                const label idx = grid.index(c);
+                const scalar fluid =
+                    min(max((o + (c[a] + 1)*h - xp)/h, 0.0), 1.0);
+                cf[idx] = max(cf[idx] - (1 - fluid), 0.0);
+            }
+        }
+    }
+}
+
+
+void Foam::functionObjects::pistonWaveMaker::clearBehind(const scalar xp)
+{
+    picinParticles& p = picin_.particles();
+    List<bool> behind(p.size(), false);
+    label n = 0;
+    forAll(p.x(), i)
+    {
+        if (p.x()[i][axis_] < xp)
+        {
+            behind[i] = true;
+            ++n;
+        }
+    }
+    if (n)
+    {
+        p.remove(behind);
+        p.sortByCell();
+        picin_.particlesMoved();
+    }
+    Info<< type() << " " << name() << ": removed "
+        << returnReduce(n, sumOp<label>())
+        << " particles behind the paddle at " << xp << endl;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::pistonWaveMaker::pistonWaveMaker
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    fvMeshFunctionObject(name, runTime, dict),
+    writeFile(mesh_, name, "paddle", dict),
+    picin_(picinSolver::New(mesh_, dict)),
+    axis_(0),
+    position_(0),
+    depth_(1),
+    H_(0),
+    omega_(1),
+    k_(1),
+    C_(1),
+    e2_(0),
+    theory_(LINEAR),
+    ramp_(NONE),
+    nWaves_(-1),
+    rampTime_(1),
+    t0_(0),
+    X_(0),
+    U_(0),
+    nPushed_(0)
+{
+    read(dict);
+
+    X_ = displacement(runTime.value());
+    U_ = velocity(runTime.value());
+    clearBehind(paddlePosition());
+
+    attach(picin_);
+
+    writeHeader(file(), "Piston wave maker " + name);
+    writeHeader
+    (
+        file(),
+        "Paddle face at rest: " + Foam::name(position_) + " along "
+      + word(vector::componentNames[axis_])
+    );
+    writeCommented(file(), "Time");
+    writeTabbed(file(), "X");
+    writeTabbed(file(), "U");
+    file() << endl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::functionObjects::pistonWaveMaker::read(const dictionary& dict)
+{
+    fvMeshFunctionObject::read(dict);
+    writeFile::read(dict);
+
+    const uniformGrid& grid = picin_.grid();
+    const vector& g = picin_.g();
+
+    axis_ = readAxis(dict, "axis");
+    if (!grid.solved(axis_))
+    {
+        FatalIOErrorInFunction(dict)
+            << "axis " << vector::componentNames[axis_]
+            << " is the empty direction of this 2D mesh"
+            << exit(FatalIOError);
+    }
+    if (mag(g[axis_]) > 1e-6*mag(g))
+    {
+        FatalIOErrorInFunction(dict)
+            << "axis " << vector::componentNames[axis_]
+            << " must be horizontal (gravity " << g << ")"
+            << exit(FatalIOError);
+    }
+
+    position_ = dict.get<scalar>("position");
+    t0_ = dict.getOrDefault<scalar>("startTime", 0);
+    theory_ = theoryNames.get("theory", dict);
+    ramp_ = rampNames.getOrDefault("ramp", dict, NONE);
+
+    if (theory_ == TIMESERIES)
+    {
+        displacement_ = Function1<scalar>::New("displacement", dict);
+        omega_ = dict.getOrDefault<scalar>("omega", 1);
+        ramp_ = NONE;
+    }
+    else
+    {
+        depth_ = dict.get<scalar>("depth");
+        H_ = dict.get<scalar>("waveHeight");
+        if (dict.found("omega"))
+        {
+            omega_ = dict.get<scalar>("omega");
+        }
+        else
+        {
+            omega_ =
+                constant::mathematical::twoPi/dict.get<scalar>("wavePeriod");
+        }
+        if (depth_ <= 0)
+        {
+            FatalIOErrorInFunction(dict)
+                << "depth " << depth_ << " must be positive"
+                << exit(FatalIOError);
+        }
+        if (H_ <= 0)
+        {
+            FatalIOErrorInFunction(dict)
+                << "waveHeight " << H_ << " must be positive"
+                << exit(FatalIOError);
+        }
+        if (omega_ <= 0)
+        {
+            FatalIOErrorInFunction(dict)
+                << "omega (or wavePeriod) must be positive"
+                << exit(FatalIOError);
+        }
+        k_ = waveTheory::waveNumber(omega_, depth_, mag(g));
+        C_ = waveTheory::pistonTransfer(k_*depth_);
+        e2_ =
+            theory_ == SECONDORDER
+          ? waveTheory::madsenSecondOrder(H_, k_, depth_)
+          : 0;
+    }
+
+    if (ramp_ == PERIODS)
+    {
+        nWaves_ = dict.getOrDefault<label>("nWaves", -1);
+        if (nWaves_ == 0 || nWaves_ < -1)
+        {
+            FatalIOErrorInFunction(dict)
+                << "nWaves " << nWaves_ << " must be at least 1"
+                << exit(FatalIOError);
+        }
+    }
+    if (ramp_ == TIME)
+    {
+        rampTime_ = dict.get<scalar>("rampTime");
+        if (rampTime_ <= 0)
+        {
+            FatalIOErrorInFunction(dict)
+                << "rampTime " << rampTime_ << " must be positive"
+                << exit(FatalIOError);
+        }
+    }
+
+    // The paddle must stay inside the grid
+    const scalar lo = grid.origin()[axis_];
+    const scalar hi = lo + grid.globalN()[axis_]*grid.spacing()[axis_];
+    scalar amp = 0;
+    if (theory_ == TIMESERIES)
+    {
+        const Time& rt = time_;
+        for (label i = 0; i <= 4000; ++i)
+        {
+            const scalar t =
+                rt.startTime().value()
+              + i*(rt.endTime().value() - rt.startTime().value())/4000;
+            amp = max(amp, mag(displacement(t)));
+        }
+    }
+    else
+    {
+        amp = 0.5*H_/C_ + mag(e2_);
+    }
+    if (position_ - amp < lo || position_ + amp > hi)
+    {
+        FatalIOErrorInFunction(dict)
+            << "position " << position_ << ": the paddle moves over ["
+            << position_ - amp << ", " << position_ + amp
+            << "], outside the grid [" << lo << ", " << hi << "] along "
+            << vector::componentNames[axis_] << exit(FatalIOError);
+    }
+
+    Info<< type() << " " << name() << ": " << theoryNames[theory_];
+    if (theory_ != TIMESERIES)
+    {
+        Info<< ", H " << H_ << ", omega " << omega_ << ", depth " << depth_
+            << ", k " << k_ << " (kh " << k_*depth_ << ", L "
+            << constant::mathematical::twoPi/k_ << "), H/S " << C_
+            << ", stroke S " << H_/C_;
+        if (theory_ == SECONDORDER) Info<< ", e2 " << e2_;
+    }
+    Info<< ", ramp " << rampNames[ramp_] << endl;
+
+    return true;
+}
+
+
+void Foam::functionObjects::pistonWaveMaker::limitDeltaT
+(
+    const picinSolver& solver,
+    scalar& dt
+) const
+{
+    // At most half a cell of paddle travel per step
+    const scalar u = maxSpeed();
+    if (u > SMALL)
+    {
+        dt = min(dt, 0.5*solver.grid().spacing()[axis_]/u);
+    }
+}
+
+
+void Foam::functionObjects::pistonWaveMaker::updateSolids(picinSolver&)
+{
+    const scalar t = time_.value();
+    const scalar dt = time_.deltaTValue();
+    const scalar Xnew = displacement(t);
+    U_ = (Xnew - displacement(t - dt))/dt;
+    X_ = Xnew;
+    cutGrid(paddlePosition(), U_);
+}
+
+
+void Foam::functionObjects::pistonWaveMaker::endStep(picinSolver&)
+{
+    picinParticles& p = picin_.particles();
+    const scalar h = picin_.grid().spacing()[axis_];
+    const scalar xMin = paddlePosition() + 1e-3*h;
+
+    nPushed_ = 0;
+    forAll(p.x(), i)
+    {
+        if (p.x()[i][axis_] < xMin)
+        {
+            point x(p.x()[i]);
+            x[axis_] = xMin;
+            p.moveTo(i, x);
+            p.u()[i][axis_] = max(p.u()[i][axis_], U_);
+            ++nPushed_;
+        }
+    }
+    if (nPushed_)
+    {
+        picin_.particlesMoved();
+    }
+}
+
+
+bool Foam::functionObjects::pistonWaveMaker::execute()
+{
+    return true;
+}
+
+
+bool Foam::functionObjects::pistonWaveMaker::write()
+{
+    if (Pstream::master())
+    {
+        writeCurrentTime(file());
+        file() << tab << X_ << tab << U_ << endl;
+    }
+    return true;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,169 @@
+/*---------------------------------------------------------------------------*\
+  picinFoam: full-particle PIC/FLIP for coastal engineering on OpenFOAM
+  Copyright (C) 2026 picinFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of picinFoam, distributed under the terms of the GNU
+    General Public License, version 3 or (at your option) any later version.
+\*---------------------------------------------------------------------------*/
+
+#include "relaxationZone.H"
+#include "picinSolver.H"
+#include "mathematicalConstants.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(relaxationZone, 0);
+    addToRunTimeSelectionTable(functionObject, relaxationZone, dictionary);
+}
+}
+
+const Foam::Enum<Foam::functionObjects::relaxationZone::weightType>
+Foam::functionObjects::relaxationZone::weightNames
+({
+    { weightType::LINEAR, "linear" },
+    { weightType::EXPONENTIAL, "exponential" },
+    { weightType::COSINE, "cosine" },
+});
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::relaxationZone::relaxationZone
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    fvMeshFunctionObject(name, runTime, dict),
+    picin_(picinSolver::New(mesh_, dict)),
+    axis_(0),
+    start_(0),
+    end_(1),
+    weight_(EXPONENTIAL),
+    exponent_(3.5),
+    uTarget_(Zero),
+    PIC_(true),
+    box_(point::uniform(-GREAT), point::uniform(GREAT))
+{
+    read(dict);
+    attach(picin_);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::functionObjects::relaxationZone::weight
+(
+    const scalar s
+) const
+{
+    switch (weight_)
+    {
+        case LINEAR:
+            return s;
+        case EXPONENTIAL:
+            return
+                (exp(pow(s, exponent_)) - 1)
+               /(constant::mathematical::e - 1);
+        case COSINE:
+            return 0.5*(1 - cos(constant::mathematical::pi*s));
+    }
+    return s;
+}
+
+
+bool Foam::functionObjects::relaxationZone::read(const dictionary& dict)
+{
+    fvMeshFunctionObject::read(dict);
+
+    const word a(dict.getOrDefault<word>("axis", "x"));
+    if (a == "x") axis_ = 0;
+    else if (a == "y") axis_ = 1;
+    else if (a == "z") axis_ = 2;
+    else
+    {
+        FatalIOErrorInFunction(dict)
+            << "axis " << a << " is not x, y or z" << exit(FatalIOError);
+    }
+
+    start_ = dict.get<scalar>("start");
+    end_ = dict.get<scalar>("end");
+    if (mag(end_ - start_) < SMALL)
+    {
+        FatalIOErrorInFunction(dict)
+            << "start " << start_ << " and end " << end_
+            << " must differ" << exit(FatalIOError);
+    }
+    weight_ = weightNames.getOrDefault("weight", dict, EXPONENTIAL);
+    exponent_ = dict.getOrDefault<scalar>("exponent", 3.5);
+    if (exponent_ <= 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "exponent " << exponent_ << " must be positive"
+            << exit(FatalIOError);
+    }
+    uTarget_ = dict.getOrDefault<vector>("targetVelocity", Zero);
+    PIC_ = dict.getOrDefault<bool>("PIC", true);
+    if (dict.found("box"))
+    {
+        box_ = boundBox(dict.lookup("box"));
+    }
+
+    Info<< type() << " " << name() << ": " << weightNames[weight_]
+        << " weight from " << start_ << " to " << end_ << " along "
+        << a << ", target velocity " << uTarget_
+        << (PIC_ ? ", pure PIC inside" : "") << endl;
+
+    return true;
+}
+
+
+bool Foam::functionObjects::relaxationZone::picWeight
+(
+    const picinSolver& solver,
+    scalarField& w
+) const
+{
+    if (!PIC_)
+    {
+        return false;
+    }
+    const DynamicList<point>& x = solver.particles().x();
+    bool any = false;
+    forAll(x, i)
+    {
+        if (zoneCoordinate(x[i]) >= 0)
+        {
+            w[i] = 1;
+            any = true;
+        }
+    }
+    return any;
+}
+
+
+void Foam::functionObjects::relaxationZone::endStep(picinSolver& solver)
+{
+    picinParticles& p = solver.particles();
+    const DynamicList<point>& x = p.x();
+    DynamicList<vector>& u = p.u();
+    forAll(x, i)
+    {
+        const scalar s = zoneCoordinate(x[i]);
+        if (s >= 0)
+        {
+            const scalar R = weight(s);
+            u[i] = R*uTarget_ + (1 - R)*u[i];
+        }
+    }
+}
+
+
+// ************************************************************************* //

@@ -79,6 +79,15 @@ class faceVelocity
         //- Offsets of the 2^nDim stencil corners
         List<labelVector> corners_;
 
+        //- Number of stencil corners (4 in 2D, 8 in 3D)
+        label nCorners_;
+
+        //- The solved directions, in order
+        FixedList<label, 3> dims_;
+
+        //- Flat index offsets of the corners, per face direction
+        FixedList<FixedList<label, 8>, 3> cornerOffset_;
+
         //- Work lists for extrapolation
         labelList front_;
         labelList next_;
@@ -133,6 +142,24 @@ public:
         //  zero solid velocity (moving solids then cut into it)
         void resetSolids();
 
+        //- Number of stencil corners
+        label nCorners() const { return nCorners_; }
+
+        //- Flat offsets of the stencil corners of direction d
+        const FixedList<label, 8>& cornerOffsets(const direction d) const
+        {
+            return cornerOffset_[d];
+        }
+
+        //- Stencil of the d-component at p: flat index of the lower
+        //  corner and the nCorners() weights (order of corners())
+        inline label stencil
+        (
+            const direction d,
+            const point& p,
+            scalar* w
+        ) const;
+
         //- Stencil corner offsets (2^nDim of them)
         const List<labelVector>& corners() const { return corners_; }
 
@@ -182,6 +209,57 @@ public:
 
 // * * * * * * * * * * * * * * Inline Functions  * * * * * * * * * * * * * * //
 
+inline label faceVelocity::stencil
+(
+    const direction d,
+    const point& p,
+    scalar* w
+) const
+{
+    const point o(grid_.localOrigin());
+    const vector& rh = grid_.rSpacing();
+    const labelVector nf(grid_.nFaces(d));
+
+    scalar f[3];
+    label b[3] = {0, 0, 0};
+    for (label k = 0; k < grid_.nDim(); ++k)
+    {
+        const label e = dims_[k];
+        const scalar s = (p[e] - o[e])*rh[e] - (label(d) == e ? 0 : 0.5);
+        const label nMax = nf[e] - 2;
+        label bi = label(floor(s));
+        bi = bi < 0 ? 0 : (bi > nMax ? nMax : bi);
+        scalar fi = s - bi;
+        f[k] = fi < 0 ? 0 : (fi > 1 ? 1 : fi);
+        b[e] = bi;
+    }
+
+    if (nCorners_ == 4)
+    {
+        const scalar fa = f[0], fb = f[1];
+        w[0] = (1 - fa)*(1 - fb);
+        w[1] = fa*(1 - fb);
+        w[2] = (1 - fa)*fb;
+        w[3] = fa*fb;
+    }
+    else
+    {
+        const scalar fa = f[0], fb = f[1], fc = f[2];
+        const scalar ab00 = (1 - fa)*(1 - fb), ab10 = fa*(1 - fb);
+        const scalar ab01 = (1 - fa)*fb, ab11 = fa*fb;
+        w[0] = ab00*(1 - fc);
+        w[1] = ab10*(1 - fc);
+        w[2] = ab01*(1 - fc);
+        w[3] = ab11*(1 - fc);
+        w[4] = ab00*fc;
+        w[5] = ab10*fc;
+        w[6] = ab01*fc;
+        w[7] = ab11*fc;
+    }
+    return b[0] + nf.x()*(b[1] + nf.y()*b[2]);
+}
+
+
 inline vector faceVelocity::interpolate
 (
     const FixedList<scalarField, 3>& fu,
@@ -189,26 +267,17 @@ inline vector faceVelocity::interpolate
 ) const
 {
     vector result(Zero);
-    labelVector base;
-    vector f;
-    for (direction d = 0; d < 3; ++d)
+    scalar w[8];
+    for (label k = 0; k < grid_.nDim(); ++k)
     {
-        if (!grid_.solved(d)) continue;
-        grid_.faceStencil(d, p, base, f);
-        const scalarField& ud = fu[d];
-        const labelVector nf(grid_.nFaces(d));
+        const label d = dims_[k];
+        const label base = stencil(d, p, w);
+        const scalar* ud = fu[d].cdata() + base;
+        const FixedList<label, 8>& off = cornerOffset_[d];
         scalar s = 0;
-        forAll(corners_, ci)
+        for (label c = 0; c < nCorners_; ++c)
         {
-            const labelVector& c = corners_[ci];
-            const scalar w =
-                (c.x() ? f.x() : 1 - f.x())
-               *(c.y() ? f.y() : 1 - f.y())
-               *(c.z() ? f.z() : 1 - f.z());
-            const label idx =
-                (base.x() + c.x())
-              + nf.x()*((base.y() + c.y()) + nf.y()*(base.z() + c.z()));
-            s += w*ud[idx];
+            s += w[c]*ud[off[c]];
         }
         result[d] = s;
     }

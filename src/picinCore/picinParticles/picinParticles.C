@@ -37,7 +37,7 @@ Foam::picinParticles::picinParticles
         dict.getOrDefault<bool>
         (
             "reseed",
-            dict.getOrDefault<scalar>("densityCorrection", 0.5) <= 0
+            dict.getOrDefault<scalar>("densityCorrection", 0) <= 0
         )
     ),
     rnd_(dict.getOrDefault<label>("seed", 1234)),

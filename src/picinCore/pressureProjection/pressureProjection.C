@@ -302,7 +302,22 @@ Foam::solverPerformance Foam::pressureProjection::solveDensity
     }
     assemble(qEqn, D, surface);
 
-    const solverPerformance perf = solveMatrix(qEqn, q, "p");
+    // A correction needs no tight convergence: unless fvSolution has an
+    // entry for q, the settings of p with relTol 0.05
+    const fvMesh& mesh = grid_.mesh();
+    const dictionary& solvers = mesh.solutionDict().subDict("solvers");
+    solverPerformance perf;
+    if (solvers.found(q.name()))
+    {
+        perf = solveMatrix(qEqn, q, "p");
+    }
+    else
+    {
+        const word pName(solvers.found("p") ? "p" : "p_rgh");
+        dictionary settings(mesh.solverDict(pName));
+        settings.set("relTol", max(settings.getOrDefault<scalar>("relTol", 0), 0.05));
+        perf = qEqn.solve(settings);
+    }
 
     // D holds the displacement grad(q): u - (-1) grad(q) from zero
     for (direction d = 0; d < 3; ++d)

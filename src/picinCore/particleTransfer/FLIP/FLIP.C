@@ -57,13 +57,31 @@ void Foam::particleTransfers::FLIP::gridToParticle
     DynamicList<vector>& up = particles.u();
     const FixedList<scalarField, 3>& uNew = U.components();
 
+    const uniformGrid& grid = U.grid();
+    const label nC = U.nCorners();
+    scalar w[8];
+
     forAll(x, i)
     {
-        const vector un(U.interpolate(uNew, x[i]));
-        const vector uo(U.interpolate(uOld, x[i]));
         const scalar r = picWeight ? (1 - (*picWeight)[i])*ratio_ : ratio_;
-        // r (u_p + un - uo) + (1 - r) un
-        up[i] = un + r*(up[i] - uo);
+        vector& u = up[i];
+        for (direction d = 0; d < 3; ++d)
+        {
+            if (!grid.solved(d)) continue;
+            // One stencil for the new and the old field
+            const label base = U.stencil(d, x[i], w);
+            const FixedList<label, 8>& off = U.cornerOffsets(d);
+            const scalar* un = uNew[d].cdata() + base;
+            const scalar* uo = uOld[d].cdata() + base;
+            scalar sn = 0, so = 0;
+            for (label c = 0; c < nC; ++c)
+            {
+                sn += w[c]*un[off[c]];
+                so += w[c]*uo[off[c]];
+            }
+            // r (u_p + un - uo) + (1 - r) un
+            u[d] = sn + r*(u[d] - so);
+        }
     }
 }
 

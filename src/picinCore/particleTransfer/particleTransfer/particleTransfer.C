@@ -74,59 +74,60 @@ void Foam::particleTransfer::gather
     const DynamicList<vector>& up = particles.u();
     const DynamicList<tensor>& C = particles.C();
     const List<labelVector>& corners = U.corners();
+    const label nC = U.nCorners();
     const vector& h = grid_.spacing();
+    const point o(grid_.localOrigin());
+    const label n = x.size();
+    scalar w[8];
 
     for (direction d = 0; d < 3; ++d)
     {
         if (!grid_.solved(d)) continue;
 
-        scalarField& ud = U.u(d);
-        scalarField& wd = U.weight(d);
-        const labelVector nf(grid_.nFaces(d));
-        const point o(grid_.localOrigin());
-        labelVector b;
-        vector f;
+        scalar* ud = U.u(d).data();
+        scalar* wd = U.weight(d).data();
+        const FixedList<label, 8>& off = U.cornerOffsets(d);
 
-        forAll(x, i)
+        if (!affine)
         {
-            grid_.faceStencil(d, x[i], b, f);
-            const scalar upd = up[i][d];
-            vector cd(Zero);
-            point xb(Zero);
-            if (affine)
+            for (label i = 0; i < n; ++i)
             {
-                cd = vector(C[i][3*d], C[i][3*d + 1], C[i][3*d + 2]);
-                // Position of the base face
-                xb = point
-                (
-                    o.x() + (b.x() + (d == 0 ? 0 : 0.5))*h.x(),
-                    o.y() + (b.y() + (d == 1 ? 0 : 0.5))*h.y(),
-                    o.z() + (b.z() + (d == 2 ? 0 : 0.5))*h.z()
-                );
-            }
-            forAll(corners, ci)
-            {
-                const labelVector& c = corners[ci];
-                const scalar w =
-                    (c.x() ? f.x() : 1 - f.x())
-                   *(c.y() ? f.y() : 1 - f.y())
-                   *(c.z() ? f.z() : 1 - f.z());
-                const label idx =
-                    (b.x() + c.x())
-                  + nf.x()*((b.y() + c.y()) + nf.y()*(b.z() + c.z()));
-                scalar v = upd;
-                if (affine)
+                const label base = U.stencil(d, x[i], w);
+                const scalar v = up[i][d];
+                for (label c = 0; c < nC; ++c)
                 {
-                    for (direction e = 0; e < 3; ++e)
-                    {
-                        if (grid_.solved(e))
-                        {
-                            v += cd[e]*(xb[e] + c[e]*h[e] - x[i][e]);
-                        }
-                    }
+                    ud[base + off[c]] += w[c]*v;
+                    wd[base + off[c]] += w[c];
                 }
-                ud[idx] += w*v;
-                wd[idx] += w;
+            }
+            continue;
+        }
+
+        // APIC: u_f = u_p + C_p,d . (x_f - x_p)
+        const labelVector nf(grid_.nFaces(d));
+        for (label i = 0; i < n; ++i)
+        {
+            const label base = U.stencil(d, x[i], w);
+            const labelVector b(grid_.faceIJK(d, base));
+            const vector cd(C[i][3*d], C[i][3*d + 1], C[i][3*d + 2]);
+            // Position of the base face, relative to the particle
+            vector dx0;
+            for (direction e = 0; e < 3; ++e)
+            {
+                dx0[e] =
+                    grid_.solved(e)
+                  ? o[e] + (b[e] + (e == d ? 0 : 0.5))*h[e] - x[i][e]
+                  : 0;
+            }
+            const scalar v0 = up[i][d] + (cd & dx0);
+            for (label c = 0; c < nC; ++c)
+            {
+                const labelVector& cc = corners[c];
+                const scalar v =
+                    v0 + cd.x()*cc.x()*h.x() + cd.y()*cc.y()*h.y()
+                  + cd.z()*cc.z()*h.z();
+                ud[base + off[c]] += w[c]*v;
+                wd[base + off[c]] += w[c];
             }
         }
     }

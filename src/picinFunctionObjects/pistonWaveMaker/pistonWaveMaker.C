@@ -343,6 +343,8 @@ Foam::functionObjects::pistonWaveMaker::pistonWaveMaker
 
     attach(picin_);
 
+    // Enough digits to check the motion against its formula
+    file().precision(max(label(file().precision()), label(12)));
     writeHeader(file(), "Piston wave maker " + name);
     writeHeader
     (
@@ -558,8 +560,10 @@ bool Foam::functionObjects::pistonWaveMaker::write()
 {
     if (Pstream::master())
     {
-        writeCurrentTime(file());
-        file() << tab << X_ << tab << U_ << endl;
+        // Full precision time: the motion is checked against its formula
+        file()
+            << setw(charWidth()) << time_.value() << tab << X_ << tab << U_
+            << endl;
     }
     return true;
 }

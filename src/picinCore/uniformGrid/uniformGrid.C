@@ -301,6 +301,22 @@ Foam::uniformGrid::uniformGrid(const fvMesh& mesh, const scalar tol)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+Foam::direction Foam::uniformGrid::readAxis
+(
+    const dictionary& dict,
+    const word& key
+)
+{
+    const word a(dict.getOrDefault<word>(key, "x"));
+    if (a == "x") return 0;
+    if (a == "y") return 1;
+    if (a == "z") return 2;
+    FatalIOErrorInFunction(dict)
+        << key << " " << a << " is not x, y or z" << exit(FatalIOError);
+    return 0;
+}
+
+
 Foam::label Foam::uniformGrid::findCell(const point& p) const
 {
     const point o(localOrigin());

@@ -339,6 +339,14 @@ public:
                 return x;
             }
 
+            //- Grid axis (0, 1, 2) of the word x, y or z in entry key of
+            //  dict (default x); FatalIOError otherwise
+            static direction readAxis
+            (
+                const dictionary& dict,
+                const word& key = "axis"
+            );
+
             //- Interpolation stencil of the d-component (faces of direction
             //  d) at p: the lower (i,j,k) and the fractions in [0,1] of p
             //  between it and the next face in each direction. The stencil
@@ -348,6 +356,17 @@ public:
             (
                 const direction d,
                 const point& p,
+                labelVector& base,
+                vector& frac
+            ) const;
+
+            //- Multilinear stencil at p of values at
+            //  origin + (i + shift) h, i = 0 .. nPoints - 1 per direction
+            inline void stencil
+            (
+                const point& p,
+                const vector& shift,
+                const labelVector& nPoints,
                 labelVector& base,
                 vector& frac
             ) const;
@@ -364,6 +383,35 @@ public:
 
 // * * * * * * * * * * * * * * Inline Functions  * * * * * * * * * * * * * * //
 
+inline void uniformGrid::stencil
+(
+    const point& p,
+    const vector& shift,
+    const labelVector& nPoints,
+    labelVector& base,
+    vector& frac
+) const
+{
+    const point o(localOrigin());
+    for (direction e = 0; e < 3; ++e)
+    {
+        const label nMax = nPoints[e] - 2;
+        if (!solved_[e] || nMax < 0)
+        {
+            base[e] = 0;
+            frac[e] = 0;
+            continue;
+        }
+        const scalar s = (p[e] - o[e])*rh_[e] - shift[e];
+        label b = label(floor(s));
+        b = b < 0 ? 0 : (b > nMax ? nMax : b);
+        const scalar f = s - b;
+        frac[e] = f < 0 ? 0 : (f > 1 ? 1 : f);
+        base[e] = b;
+    }
+}
+
+
 inline void uniformGrid::faceStencil
 (
     const direction d,
@@ -372,32 +420,11 @@ inline void uniformGrid::faceStencil
     vector& frac
 ) const
 {
-    const point o(localOrigin());
-    for (direction e = 0; e < 3; ++e)
-    {
-        if (!solved_[e])
-        {
-            base[e] = 0;
-            frac[e] = 0;
-            continue;
-        }
-        // Faces of direction d sit at integer positions along d and at
-        // half-integer positions across it
-        const scalar s = (p[e] - o[e])*rh_[e] - (e == d ? 0 : 0.5);
-        const label nMax = n_[e] + (e == d ? 1 : 0) - 2;
-        if (nMax < 0)
-        {
-            base[e] = 0;
-            frac[e] = 0;
-            continue;
-        }
-        label b = label(floor(s));
-        if (b < 0) { b = 0; }
-        else if (b > nMax) { b = nMax; }
-        scalar f = s - b;
-        frac[e] = f < 0 ? 0 : (f > 1 ? 1 : f);
-        base[e] = b;
-    }
+    // Faces of direction d sit at integer positions along d and at
+    // half-integer positions across it
+    vector shift(0.5, 0.5, 0.5);
+    shift[d] = 0;
+    stencil(p, shift, nFaces(d), base, frac);
 }
 
 
@@ -408,30 +435,7 @@ inline void uniformGrid::cellStencil
     vector& frac
 ) const
 {
-    const point o(localOrigin());
-    for (direction e = 0; e < 3; ++e)
-    {
-        if (!solved_[e])
-        {
-            base[e] = 0;
-            frac[e] = 0;
-            continue;
-        }
-        const scalar s = (p[e] - o[e])*rh_[e] - 0.5;
-        const label nMax = n_[e] - 2;
-        if (nMax < 0)
-        {
-            base[e] = 0;
-            frac[e] = 0;
-            continue;
-        }
-        label b = label(floor(s));
-        if (b < 0) { b = 0; }
-        else if (b > nMax) { b = nMax; }
-        scalar f = s - b;
-        frac[e] = f < 0 ? 0 : (f > 1 ? 1 : f);
-        base[e] = b;
-    }
+    stencil(p, vector(0.5, 0.5, 0.5), n_, base, frac);
 }
 
 

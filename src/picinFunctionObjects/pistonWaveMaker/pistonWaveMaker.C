@@ -41,24 +41,6 @@ Foam::functionObjects::pistonWaveMaker::rampNames
 });
 
 
-namespace Foam
-{
-
-//- Grid axis from a word (x, y or z); FatalIOError naming the entry
-static direction readAxis(const dictionary& dict, const word& key)
-{
-    const word a(dict.getOrDefault<word>(key, "x"));
-    if (a == "x") return 0;
-    if (a == "y") return 1;
-    if (a == "z") return 2;
-    FatalIOErrorInFunction(dict)
-        << key << " " << a << " is not x, y or z" << exit(FatalIOError);
-    return 0;
-}
-
-} // End namespace Foam
-
-
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 void Foam::functionObjects::pistonWaveMaker::ramp
@@ -369,7 +351,7 @@ bool Foam::functionObjects::pistonWaveMaker::read(const dictionary& dict)
     const uniformGrid& grid = picin_.grid();
     const vector& g = picin_.g();
 
-    axis_ = readAxis(dict, "axis");
+    axis_ = uniformGrid::readAxis(dict, "axis");
     if (!grid.solved(axis_))
     {
         FatalIOErrorInFunction(dict)

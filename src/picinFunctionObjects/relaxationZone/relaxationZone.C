@@ -83,15 +83,7 @@ bool Foam::functionObjects::relaxationZone::read(const dictionary& dict)
 {
     fvMeshFunctionObject::read(dict);
 
-    const word a(dict.getOrDefault<word>("axis", "x"));
-    if (a == "x") axis_ = 0;
-    else if (a == "y") axis_ = 1;
-    else if (a == "z") axis_ = 2;
-    else
-    {
-        FatalIOErrorInFunction(dict)
-            << "axis " << a << " is not x, y or z" << exit(FatalIOError);
-    }
+    axis_ = uniformGrid::readAxis(dict, "axis");
 
     start_ = dict.get<scalar>("start");
     end_ = dict.get<scalar>("end");
@@ -118,7 +110,8 @@ bool Foam::functionObjects::relaxationZone::read(const dictionary& dict)
 
     Info<< type() << " " << name() << ": " << weightNames[weight_]
         << " weight from " << start_ << " to " << end_ << " along "
-        << a << ", target velocity " << uTarget_
+        << vector::componentNames[axis_] << ", target velocity "
+        << uTarget_
         << (PIC_ ? ", pure PIC inside" : "") << endl;
 
     return true;

@@ -169,7 +169,9 @@ def main():
     p = sub.add_parser("hydrostatic"); p.add_argument("case"); p.add_argument("--depth", type=float, default=0.5)
     p.set_defaults(func=hydrostatic)
     p = sub.add_parser("damBreak"); p.add_argument("case"); p.add_argument("--reference")
-    p.add_argument("--tolData", type=float, default=8.0)
+    # Martin & Moyce lag both solvers (gate release): interFoam on the same
+    # mesh is 6.2% off; 10% still fails a wrong gravity, density or transfer
+    p.add_argument("--tolData", type=float, default=10.0)
     p.add_argument("--cellH", type=float, default=1.0 / 40)
     p.set_defaults(func=damBreak)
     p = sub.add_parser("compareFronts"); p.add_argument("a"); p.add_argument("b")

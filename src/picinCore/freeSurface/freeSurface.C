@@ -47,40 +47,69 @@ void Foam::freeSurface::update
     const scalar vp = 1.0/particles.particlesPerCell();
     const labelList& cells = grid_.cellLabels();
 
-    // Corners of the cell-centred stencil
-    const label cz = grid_.solved(2) ? 1 : 0;
-    const label cy = grid_.solved(1) ? 1 : 0;
-    const label cx = grid_.solved(0) ? 1 : 0;
+    // Multilinear deposit on the cell centres; weight that would land on a
+    // cell that does not exist goes to the particle's own cell
+    const label nDim = grid_.nDim();
+    label dims[3] = {0, 1, 2};
+    {
+        label k = 0;
+        for (direction d = 0; d < 3; ++d) if (grid_.solved(d)) dims[k++] = d;
+    }
+    const label stride[3] = {sx, sy, sz};
+    const label nC = nDim == 3 ? 8 : 4;
+    label off[8];
+    for (label ci = 0; ci < nC; ++ci)
+    {
+        off[ci] =
+            (ci & 1)*stride[dims[0]] + ((ci >> 1) & 1)*stride[dims[1]]
+          + (nDim == 3 ? ((ci >> 2) & 1)*stride[dims[2]] : 0);
+    }
+    const point o(grid_.localOrigin());
+    const vector& rh = grid_.rSpacing();
 
     alpha_ = 0;
     const DynamicList<point>& x = particles.x();
     const DynamicList<label>& pc = particles.cell();
-    labelVector b;
-    vector f;
+    scalar w[8];
     forAll(x, i)
     {
-        grid_.cellStencil(x[i], b, f);
-        const label base = b.x()*sx + b.y()*sy + b.z()*sz;
-        scalar lost = 0;
-        for (label k = 0; k <= cz; ++k)
+        scalar f[3] = {0, 0, 0};
+        label base = 0;
+        for (label k = 0; k < nDim; ++k)
         {
-            const scalar wz = cz ? (k ? f.z() : 1 - f.z()) : 1;
-            for (label j = 0; j <= cy; ++j)
+            const label e = dims[k];
+            const scalar se = (x[i][e] - o[e])*rh[e] - 0.5;
+            const label nMax = n[e] - 2;
+            label b = label(floor(se));
+            b = b < 0 ? 0 : (b > nMax ? nMax : b);
+            const scalar fe = se - b;
+            f[k] = fe < 0 ? 0 : (fe > 1 ? 1 : fe);
+            base += b*stride[e];
+        }
+        const scalar ab00 = (1 - f[0])*(1 - f[1]), ab10 = f[0]*(1 - f[1]);
+        const scalar ab01 = (1 - f[0])*f[1], ab11 = f[0]*f[1];
+        if (nDim == 3)
+        {
+            w[0] = ab00*(1 - f[2]); w[1] = ab10*(1 - f[2]);
+            w[2] = ab01*(1 - f[2]); w[3] = ab11*(1 - f[2]);
+            w[4] = ab00*f[2]; w[5] = ab10*f[2];
+            w[6] = ab01*f[2]; w[7] = ab11*f[2];
+        }
+        else
+        {
+            w[0] = ab00; w[1] = ab10; w[2] = ab01; w[3] = ab11;
+        }
+        scalar lost = 0;
+        for (label ci = 0; ci < nC; ++ci)
+        {
+            const label idx = base + off[ci];
+            if (cells[idx] >= 0)
             {
-                const scalar wyz = wz*(cy ? (j ? f.y() : 1 - f.y()) : 1);
-                for (label ii = 0; ii <= cx; ++ii)
-                {
-                    const scalar w = wyz*(cx ? (ii ? f.x() : 1 - f.x()) : 1);
-                    const label idx = base + ii*sx + j*sy + k*sz;
-                    if (cells[idx] >= 0)
-                    {
-                        alpha_[idx] += w;
-                    }
-                    else
-                    {
-                        lost += w;
-                    }
-                }
+                alpha_[idx] += w[ci];
+            }
+            else
+            {
+                lost += w[ci];
             }
         }
         if (lost > 0)
@@ -147,27 +176,38 @@ void Foam::freeSurface::update
         if (liquid_[c]) ++nLiquid_;
     }
 
-    // Interior: liquid, and every existing face neighbour liquid
-    forAll(interior_, c)
+    // Interior: liquid, uncut, and every existing face neighbour liquid
+    labelVector ijk;
+    label c = 0;
+    for (ijk.z() = 0; ijk.z() < n.z(); ++ijk.z())
     {
-        interior_[c] = false;
-        if (!liquid_[c] || cellFraction[c] < 1) continue;
-        const labelVector ijk(grid_.ijk(c));
-        bool all = true;
-        for (direction d = 0; d < 3 && all; ++d)
+        for (ijk.y() = 0; ijk.y() < n.y(); ++ijk.y())
         {
-            if (!grid_.solved(d)) continue;
-            const label s = d == 0 ? sx : (d == 1 ? sy : sz);
-            if (ijk[d] > 0 && cells[c - s] >= 0 && !liquid_[c - s]) all = false;
-            if
-            (
-                ijk[d] < n[d] - 1 && cells[c + s] >= 0 && !liquid_[c + s]
-            )
+            for (ijk.x() = 0; ijk.x() < n.x(); ++ijk.x(), ++c)
             {
-                all = false;
+                interior_[c] = false;
+                if (!liquid_[c] || cellFraction[c] < 1) continue;
+                bool all = true;
+                for (direction d = 0; d < 3 && all; ++d)
+                {
+                    if (!grid_.solved(d)) continue;
+                    const label s = d == 0 ? sx : (d == 1 ? sy : sz);
+                    if (ijk[d] > 0 && cells[c - s] >= 0 && !liquid_[c - s])
+                    {
+                        all = false;
+                    }
+                    if
+                    (
+                        ijk[d] < n[d] - 1 && cells[c + s] >= 0
+                     && !liquid_[c + s]
+                    )
+                    {
+                        all = false;
+                    }
+                }
+                interior_[c] = all;
             }
         }
-        interior_[c] = all;
     }
 }
 

@@ -284,6 +284,17 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     nSteps_(0),
     particleSteps_(0)
 {
+    if (Pstream::parRun())
+    {
+        // The grid addressing already works on decomposed meshes; the
+        // particle exchange and the transfers across processor patches
+        // do not yet: refuse rather than give a wrong answer
+        FatalErrorInFunction
+            << "picinFoam does not run in parallel yet (-parallel): the"
+            << " particle transfer across processor boundaries is not"
+            << " implemented. Run serially." << exit(FatalError);
+    }
+
     readTransport();
     readControls();
 

@@ -32,14 +32,7 @@ Foam::picinParticles::picinParticles
     jitter_(dict.getOrDefault<scalar>("jitter", 0.5)),
     minPerCell_(dict.getOrDefault<label>("minParticlesPerCell", -1)),
     maxPerCell_(dict.getOrDefault<label>("maxParticlesPerCell", -1)),
-    reseed_
-    (
-        dict.getOrDefault<bool>
-        (
-            "reseed",
-            dict.getOrDefault<scalar>("densityCorrection", 0) <= 0
-        )
-    ),
+    reseed_(dict.getOrDefault<bool>("reseed", false)),
     rnd_(dict.getOrDefault<label>("seed", 1234)),
     affine_(false),
     nClamped_(0),

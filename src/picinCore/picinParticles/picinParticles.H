@@ -26,8 +26,8 @@ Description
         jitter              0.5;        // random offset, fraction of the
                                         // sub-cell size (0: regular)
         seed                1234;       // random seed of the jitter
-        reseed              false;      // default: only without the
-                                        // density correction (picinSolver)
+        reseed              false;      // add/remove particles at all?
+                                        // (either changes the volume)
         minParticlesPerCell 1;          // refill interior cells below this
                                         // to max(min, N/2); defaults N/4, 2N
         maxParticlesPerCell 8;          // thin out interior cells above this

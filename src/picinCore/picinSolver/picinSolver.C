@@ -201,7 +201,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     maxDeltaT_(GREAT),
     advectionOrder_(2),
     nExtrapolate_(getOrDefault<label>("extrapolationLayers", -1)),
-    densityRelax_(getOrDefault<scalar>("densityCorrection", 0)),
+    densityRelax_(getOrDefault<scalar>("densityCorrection", 0.5)),
     particles_(grid_, *this),
     U_(grid_),
     surface_(grid_, *this),

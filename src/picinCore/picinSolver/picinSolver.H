@@ -40,7 +40,7 @@ Description
         minParticlesPerCell 2;
         maxParticlesPerCell 16;
         extrapolationLayers 4;
-        densityCorrection   0;          // relaxation factor in (0, 1], 0: off
+        densityCorrection   0.5;        // relaxation factor in (0, 1], 0: off
         thetaMin            0.01;       // smallest ghost-fluid fraction
         phase               water;      // seeds from 0/alpha.water
         cloudName           particles;

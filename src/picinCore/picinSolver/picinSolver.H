@@ -23,7 +23,8 @@ Description
       gridToParticle()     FLIP/PIC blend or APIC
       advectParticles()    RK2/RK3 in the divergence-free field
       correctParticleDensity()  displace particles towards uniform density
-      reseedParticles()    keep particles per cell within bounds
+      reseedParticles()    models act on the moved particles; optional
+                           reseeding (particles per cell within bounds)
       write()              U, p, p_rgh, alpha.water and the cloud
 
     It is the IOdictionary constant/picinProperties, registered with the

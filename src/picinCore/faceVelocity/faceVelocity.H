@@ -220,7 +220,7 @@ inline label faceVelocity::stencil
     const vector& rh = grid_.rSpacing();
     const labelVector nf(grid_.nFaces(d));
 
-    scalar f[3];
+    scalar f[3] = {0, 0, 0};
     label b[3] = {0, 0, 0};
     for (label k = 0; k < grid_.nDim(); ++k)
     {
@@ -234,28 +234,7 @@ inline label faceVelocity::stencil
         b[e] = bi;
     }
 
-    if (nCorners_ == 4)
-    {
-        const scalar fa = f[0], fb = f[1];
-        w[0] = (1 - fa)*(1 - fb);
-        w[1] = fa*(1 - fb);
-        w[2] = (1 - fa)*fb;
-        w[3] = fa*fb;
-    }
-    else
-    {
-        const scalar fa = f[0], fb = f[1], fc = f[2];
-        const scalar ab00 = (1 - fa)*(1 - fb), ab10 = fa*(1 - fb);
-        const scalar ab01 = (1 - fa)*fb, ab11 = fa*fb;
-        w[0] = ab00*(1 - fc);
-        w[1] = ab10*(1 - fc);
-        w[2] = ab01*(1 - fc);
-        w[3] = ab11*(1 - fc);
-        w[4] = ab00*fc;
-        w[5] = ab10*fc;
-        w[6] = ab01*fc;
-        w[7] = ab11*fc;
-    }
+    uniformGrid::multilinearWeights(grid_.nDim(), f, w);
     return b[0] + nf.x()*(b[1] + nf.y()*b[2]);
 }
 

@@ -86,19 +86,7 @@ void Foam::freeSurface::update
             f[k] = fe < 0 ? 0 : (fe > 1 ? 1 : fe);
             base += b*stride[e];
         }
-        const scalar ab00 = (1 - f[0])*(1 - f[1]), ab10 = f[0]*(1 - f[1]);
-        const scalar ab01 = (1 - f[0])*f[1], ab11 = f[0]*f[1];
-        if (nDim == 3)
-        {
-            w[0] = ab00*(1 - f[2]); w[1] = ab10*(1 - f[2]);
-            w[2] = ab01*(1 - f[2]); w[3] = ab11*(1 - f[2]);
-            w[4] = ab00*f[2]; w[5] = ab10*f[2];
-            w[6] = ab01*f[2]; w[7] = ab11*f[2];
-        }
-        else
-        {
-            w[0] = ab00; w[1] = ab10; w[2] = ab01; w[3] = ab11;
-        }
+        uniformGrid::multilinearWeights(nDim, f, w);
         scalar lost = 0;
         for (label ci = 0; ci < nC; ++ci)
         {

@@ -263,7 +263,6 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
         dimensionedScalar(dimless, Zero),
         zeroGradientFvPatchScalarField::typeName
     ),
-    surfaceUpToDate_(false),
     q_
     (
         IOobject
@@ -278,6 +277,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
         dimensionedScalar(dimArea, Zero),
         zeroGradientFvPatchScalarField::typeName
     ),
+    surfaceUpToDate_(false),
     CoMax_(0),
     CoMean_(0),
     cost_(0.0),

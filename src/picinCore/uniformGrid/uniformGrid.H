@@ -371,6 +371,16 @@ public:
                 vector& frac
             ) const;
 
+            //- The 2^nDim multilinear weights of the fractions f (one per
+            //  solved direction, in order), corner order: first direction
+            //  fastest
+            static inline void multilinearWeights
+            (
+                const label nDim,
+                const scalar* f,
+                scalar* w
+            );
+
             //- Same for cell-centred values
             inline void cellStencil
             (
@@ -408,6 +418,29 @@ inline void uniformGrid::stencil
         const scalar f = s - b;
         frac[e] = f < 0 ? 0 : (f > 1 ? 1 : f);
         base[e] = b;
+    }
+}
+
+
+inline void uniformGrid::multilinearWeights
+(
+    const label nDim,
+    const scalar* f,
+    scalar* w
+)
+{
+    const scalar ab00 = (1 - f[0])*(1 - f[1]), ab10 = f[0]*(1 - f[1]);
+    const scalar ab01 = (1 - f[0])*f[1], ab11 = f[0]*f[1];
+    if (nDim == 3)
+    {
+        w[0] = ab00*(1 - f[2]); w[1] = ab10*(1 - f[2]);
+        w[2] = ab01*(1 - f[2]); w[3] = ab11*(1 - f[2]);
+        w[4] = ab00*f[2]; w[5] = ab10*f[2];
+        w[6] = ab01*f[2]; w[7] = ab11*f[2];
+    }
+    else
+    {
+        w[0] = ab00; w[1] = ab10; w[2] = ab01; w[3] = ab11;
     }
 }
 

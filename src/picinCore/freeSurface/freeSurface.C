@@ -17,6 +17,7 @@ Foam::freeSurface::freeSurface(const uniformGrid& grid, const dictionary& dict)
 :
     grid_(grid),
     thetaMin_(dict.getOrDefault<scalar>("thetaMin", 0.01)),
+    invertKernel_(dict.getOrDefault<bool>("invertKernel", true)),
     alpha_(grid.nIndex(), 0),
     phi_(grid.nIndex(), 0),
     liquid_(grid.nIndex(), false),
@@ -114,7 +115,7 @@ void Foam::freeSurface::update
     {
         const scalar f = cellFraction[c];
         alpha_[c] *= (f < 1 ? vp/max(f, 1e-3) : vp);
-        phi_[c] = (0.5 - alpha_[c])*h;
+        phi_[c] = levelSet(alpha_[c], h);
         if (f < 1 && f > 0) anyCut = true;
     }
 

@@ -62,6 +62,10 @@ class freeSurface
         //- Smallest ghost-fluid fraction
         scalar thetaMin_;
 
+        //- Level set by inverting the kernel's response to a plane surface
+        //  (true) or linearly from alpha (false)
+        bool invertKernel_;
+
         //- Particle volume fraction per structured cell
         scalarField alpha_;
 
@@ -79,6 +83,31 @@ class freeSurface
 
         //- Cell fluid fractions of the last update
         const scalarField* cellFraction_;
+
+
+    // Private Member Functions
+
+        //- Level set at a cell centre from its particle volume fraction.
+        //  The hat kernel turns a plane surface at signed distance s h
+        //  (s > 0: the centre is in air) into alpha = (1 - s)^2/2 for
+        //  0 <= s <= 1 and 1 - (1 + s)^2/2 for -1 <= s <= 0; inverting that
+        //  gives a level set that is the distance to the surface within a
+        //  cell of it, where the linear (0.5 - alpha) h is off by up to h/8
+        inline scalar levelSet(const scalar a, const scalar h) const
+        {
+            if (!invertKernel_)
+            {
+                return (0.5 - a)*h;
+            }
+            if (a <= 0) return h;
+            if (a >= 1) return -h;
+            return
+            (
+                a < 0.5
+              ? 1 - Foam::sqrt(2*a)
+              : Foam::sqrt(2*(1 - a)) - 1
+            )*h;
+        }
 
 
 public:

@@ -202,6 +202,9 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     advectionOrder_(2),
     nExtrapolate_(getOrDefault<label>("extrapolationLayers", -1)),
     densityRelax_(getOrDefault<scalar>("densityCorrection", 0.5)),
+    centredKick_(getOrDefault<bool>("centredKick", true)),
+    lastDeltaT_(-1),
+    kickDeltaT_(0),
     particles_(grid_, *this),
     U_(grid_),
     surface_(grid_, *this),
@@ -507,11 +510,20 @@ const Foam::freeSurface& Foam::picinSolver::currentSurface()
 void Foam::picinSolver::applyForces()
 {
     startClock();
+    // The particle velocities live half a step behind the positions
+    // (symplectic Euler is leapfrog): with a changing time step the
+    // velocity must be kicked over the mean of the steps either side, or
+    // the time step that follows the fastest particle feeds energy in and
+    // out with every change (a standing wave lost 7% of its height per
+    // period under the Courant control, 1% with a fixed step)
     const scalar dt = mesh_.time().deltaTValue();
-    U_.addAcceleration(g_, dt);
+    kickDeltaT_ =
+        (centredKick_ && lastDeltaT_ > 0) ? 0.5*(lastDeltaT_ + dt) : dt;
+    lastDeltaT_ = dt;
+    U_.addAcceleration(g_, kickDeltaT_);
     if (nu_ > 0)
     {
-        U_.diffuse(nu_, dt);
+        U_.diffuse(nu_, kickDeltaT_);
     }
     stopClock(OTHER);
 }
@@ -520,7 +532,7 @@ void Foam::picinSolver::applyForces()
 void Foam::picinSolver::project()
 {
     startClock();
-    projection_.solve(U_, surface_, p_, rho_, mesh_.time().deltaTValue());
+    projection_.solve(U_, surface_, p_, rho_, kickDeltaT_);
     U_.extrapolate(nExtrapolate_);
     U_.constrain();
     stopClock(PRESSURE);

@@ -126,6 +126,17 @@ private:
         //- Relaxation factor of the particle density correction (0: off)
         scalar densityRelax_;
 
+        //- Time-centred kick: the forces act over the mean of the last
+        //  and the current time step (variable-step leapfrog); false:
+        //  over the current step
+        bool centredKick_;
+
+        //- The time step of the last step (-1 before the first)
+        scalar lastDeltaT_;
+
+        //- The time over which the forces of this step act
+        scalar kickDeltaT_;
+
         //- Particles
         picinParticles particles_;
 

@@ -337,6 +337,7 @@ Foam::functionObjects::pistonWaveMaker::pistonWaveMaker
     writeCommented(file(), "Time");
     writeTabbed(file(), "X");
     writeTabbed(file(), "U");
+    writeTabbed(file(), "pushed");
     file() << endl;
 }
 
@@ -545,7 +546,7 @@ bool Foam::functionObjects::pistonWaveMaker::write()
         // Full precision time: the motion is checked against its formula
         file()
             << setw(charWidth()) << time_.value() << tab << X_ << tab << U_
-            << endl;
+            << tab << returnReduce(nPushed_, sumOp<label>()) << endl;
     }
     return true;
 }

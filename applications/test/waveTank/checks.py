@@ -79,28 +79,54 @@ def paddle(args):
               % (tEnd, np.max(np.abs(X[rest])) if rest.any() else -1))
 
 
+def decay_per_period(t, e, omega):
+    """Amplitude of the harmonic at omega fitted over each whole period,
+    and the exponential decay rate per period of those amplitudes."""
+    T = 2 * np.pi / omega
+    amps = []
+    for p in range(int(t[-1] / T + 1e-9)):
+        m = (t >= p * T) & (t < (p + 1) * T)
+        M = np.c_[np.cos(omega * t[m]), np.sin(omega * t[m]), np.ones(m.sum())]
+        c = np.linalg.lstsq(M, e[m], rcond=None)[0]
+        amps.append(np.hypot(c[0], c[1]))
+    amps = np.array(amps)
+    rate = -np.polyfit(np.arange(len(amps)), np.log(amps), 1)[0]
+    return amps, rate
+
+
 def sloshing(args):
     t, eta, pos = wa.read_gauges(os.path.join(args.case, "postProcessing", "gauges"))
     e = eta[:, 0]
     k = np.pi / args.L
     omega = np.sqrt(9.81 * k * np.tanh(k * args.h))
     T = 2 * np.pi / omega
-    check("sloshing.gaugeStart", abs(e[0] / args.a - 1) < 0.05,
+    n = "sloshing" + args.tag
+    check(n + ".gaugeStart", abs(e[0] / args.a - 1) < 0.05,
           "gauge at the wall reads %.5f m at the first step, initial amplitude %.3f m (limit 5%%)"
           % (e[0], args.a))
     # Period of the mode from a harmonic fit over the whole record (zero
     # crossings of single periods are too noisy)
     Tn = 2 * np.pi / wa.fit_frequency(t, e, omega, t[0], t[-1], 1)["omega"]
-    check("sloshing.period", abs(Tn / T - 1) < 0.02,
+    check(n + ".period", abs(Tn / T - 1) < 0.02,
           "standing-wave period %.4f s against linear theory %.4f s (%.2f%%, limit 2%%)"
           % (Tn, T, 100 * (Tn / T - 1)))
     last = (t > t[-1] - T)
     amp = 0.5 * (e[last].max() - e[last].min())
-    check("sloshing.amplitude", amp > 0.8 * args.a,
+    check(n + ".amplitude", amp > 0.8 * args.a,
           "amplitude over the last period %.5f m = %.0f%% of the initial %.3f m (limit > 80%%)"
           % (amp, 100 * amp / args.a, args.a))
+    # Physical damping is nil here (viscous decay 2 nu k^2 T = 1e-5 per
+    # period): what the scheme loses or gains per period must stay below 1%.
+    # The per-period fits scatter by about 1% at this one-cell amplitude;
+    # the fitted rate over 4-10 periods by a few tenths of a percent. Before
+    # the time-centred kick and the kernel-inverted level set this tank lost
+    # 2.3% per period with either a fixed or a Courant-controlled step.
+    amps, rate = decay_per_period(t, e, omega)
+    check(n + ".decay", abs(rate) < 0.01,
+          "amplitude per period %s m: %.2f%% lost per period (limit 1%%)"
+          % (" ".join("%.4f" % a for a in amps), 100 * rate))
     # Both gauges see the same mode in antiphase
-    check("sloshing.antiphase", np.corrcoef(eta[:, 0], eta[:, 1])[0, 1] < -0.9,
+    check(n + ".antiphase", np.corrcoef(eta[:, 0], eta[:, 1])[0, 1] < -0.9,
           "correlation of the two end gauges %.3f (limit < -0.9)" % np.corrcoef(eta[:, 0], eta[:, 1])[0, 1])
 
 
@@ -154,6 +180,7 @@ def main():
     p = sub.add_parser("sloshing"); p.add_argument("case")
     for a in ("--h", "--L", "--a"):
         p.add_argument(a, type=float, required=True)
+    p.add_argument("--tag", default="", help="suffix of the check names")
     p.set_defaults(func=sloshing)
     p = sub.add_parser("absorption"); p.add_argument("caseWith"); p.add_argument("caseWithout")
     p.add_argument("--T", type=float, required=True); p.add_argument("--periods", type=float, default=5)

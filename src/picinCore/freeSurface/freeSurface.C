@@ -204,7 +204,8 @@ void Foam::freeSurface::update
 Foam::scalar Foam::freeSurface::columnDepth
 (
     const point& p,
-    const direction up
+    const direction up,
+    const bool particleVolume
 ) const
 {
     const labelVector n(grid_.n());
@@ -235,10 +236,17 @@ Foam::scalar Foam::freeSurface::columnDepth
                 const label idx = grid_.index(c);
                 if (grid_.cellLabel(idx) < 0) continue;
                 const scalar fr = cellFraction_ ? (*cellFraction_)[idx] : 1;
-                col +=
-                    interior_[idx]
-                  ? fr
-                  : fr*min(max(alpha_[idx], scalar(0)), scalar(1));
+                if (particleVolume)
+                {
+                    col += fr*alpha_[idx];
+                }
+                else
+                {
+                    col +=
+                        interior_[idx]
+                      ? fr
+                      : fr*min(max(alpha_[idx], scalar(0)), scalar(1));
+                }
             }
             depth += w*col*hUp;
         }

@@ -150,8 +150,14 @@ public:
         //- Water depth in the column of cells through p: the integral of
         //  the water fraction (as written to alpha.water) along direction
         //  up, multilinear between the neighbouring columns, as a wetted
-        //  length gauge measures it
-        scalar columnDepth(const point& p, const direction up) const;
+        //  length gauge measures it. particleVolume: the particles' volume
+        //  in the column instead (alpha unclipped, interior cells too)
+        scalar columnDepth
+        (
+            const point& p,
+            const direction up,
+            const bool particleVolume = false
+        ) const;
 
         //- alpha.water of the mesh cells: 1 in interior cells, elsewhere
         //  the particle volume fraction clipped to [0, 1], times the fluid

@@ -201,7 +201,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     maxDeltaT_(GREAT),
     advectionOrder_(2),
     nExtrapolate_(getOrDefault<label>("extrapolationLayers", -1)),
-    densityRelax_(getOrDefault<scalar>("densityCorrection", 0.5)),
+    densityRelax_(getOrDefault<scalar>("densityCorrection", 0.05)),
     centredKick_(getOrDefault<bool>("centredKick", true)),
     lastDeltaT_(-1),
     kickDeltaT_(0),

@@ -50,6 +50,7 @@ Foam::functionObjects::relaxationZone::relaxationZone
     exponent_(3.5),
     uTarget_(Zero),
     PIC_(true),
+    tau_(-1),
     box_(point::uniform(-GREAT), point::uniform(GREAT))
 {
     read(dict);
@@ -103,6 +104,13 @@ bool Foam::functionObjects::relaxationZone::read(const dictionary& dict)
     }
     uTarget_ = dict.getOrDefault<vector>("targetVelocity", Zero);
     PIC_ = dict.getOrDefault<bool>("PIC", true);
+    tau_ = dict.getOrDefault<scalar>("relaxationTime", -1);
+    if (dict.found("relaxationTime") && tau_ <= 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "relaxationTime " << tau_ << " must be positive"
+            << exit(FatalIOError);
+    }
     if (dict.found("box"))
     {
         box_ = boundBox(dict.lookup("box"));
@@ -112,7 +120,16 @@ bool Foam::functionObjects::relaxationZone::read(const dictionary& dict)
         << " weight from " << start_ << " to " << end_ << " along "
         << vector::componentNames[axis_] << ", target velocity "
         << uTarget_
-        << (PIC_ ? ", pure PIC inside" : "") << endl;
+        << (PIC_ ? ", pure PIC inside" : "");
+    if (tau_ > 0)
+    {
+        Info<< ", relaxation time " << tau_ << " s";
+    }
+    else
+    {
+        Info<< ", relaxation per time step";
+    }
+    Info<< endl;
 
     return true;
 }
@@ -147,12 +164,14 @@ void Foam::functionObjects::relaxationZone::endStep(picinSolver& solver)
     picinParticles& p = solver.particles();
     const DynamicList<point>& x = p.x();
     DynamicList<vector>& u = p.u();
+    const scalar dtByTau = tau_ > 0 ? time_.deltaTValue()/tau_ : -1;
     forAll(x, i)
     {
         const scalar s = zoneCoordinate(x[i]);
         if (s >= 0)
         {
-            const scalar R = weight(s);
+            const scalar R =
+                dtByTau > 0 ? 1 - Foam::exp(-weight(s)*dtByTau) : weight(s);
             u[i] = R*uTarget_ + (1 - R)*u[i];
         }
     }

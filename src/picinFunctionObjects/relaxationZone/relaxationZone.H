@@ -95,6 +95,11 @@ private:
         vector uTarget_;
         bool PIC_;
 
+        //- Relaxation time (s): the weight R becomes a rate R/tau, so the
+        //  relaxation per step is 1 - exp(-R dt/tau) whatever the time
+        //  step; <= 0: R per step (seed eq. 9)
+        scalar tau_;
+
         //- Limits across the axis
         boundBox box_;
 

@@ -36,6 +36,7 @@ Foam::functionObjects::waveGauges::waveGauges
     writeFile(mesh_, name, "surfaceElevation", dict),
     picin_(picinSolver::New(mesh_, dict)),
     up_(1),
+    particleVolume_(false),
     stillWaterLevel_(-GREAT)
 {
     read(dict);
@@ -45,7 +46,7 @@ Foam::functionObjects::waveGauges::waveGauges
     stillDepth_.setSize(gauges_.size());
     forAll(gauges_, i)
     {
-        stillDepth_[i] = surface.columnDepth(gauges_[i], up_);
+        stillDepth_[i] = surface.columnDepth(gauges_[i], up_, particleVolume_);
     }
     reduce(stillDepth_, sumOp<scalarField>());
     eta_.setSize(gauges_.size(), 0);
@@ -95,6 +96,7 @@ bool Foam::functionObjects::waveGauges::read(const dictionary& dict)
     writeFile::read(dict);
 
     gauges_ = dict.get<pointField>("gauges");
+    particleVolume_ = dict.getOrDefault<bool>("particleVolume", false);
     if (gauges_.empty())
     {
         FatalIOErrorInFunction(dict)
@@ -148,7 +150,7 @@ Foam::functionObjects::waveGauges::elevation() const
     scalarField& eta = teta.ref();
     forAll(gauges_, i)
     {
-        eta[i] = surface.columnDepth(gauges_[i], up_);
+        eta[i] = surface.columnDepth(gauges_[i], up_, particleVolume_);
     }
     reduce(eta, sumOp<scalarField>());
     forAll(eta, i)

@@ -84,6 +84,10 @@ class waveGauges
         //- Grid axis opposite to gravity
         direction up_;
 
+        //- Measure the particles' volume in the column (true) or the
+        //  wetted length of alpha.water (false)
+        bool particleVolume_;
+
         //- Still water depth per gauge
         scalarField stillDepth_;
 

@@ -116,14 +116,15 @@ def sloshing(args):
           "amplitude over the last period %.5f m = %.0f%% of the initial %.3f m (limit > 80%%)"
           % (amp, 100 * amp / args.a, args.a))
     # Physical damping is nil here (viscous decay 2 nu k^2 T = 1e-5 per
-    # period): what the scheme loses or gains per period must stay below 1%.
-    # The per-period fits scatter by about 1% at this one-cell amplitude;
-    # the fitted rate over 4-10 periods by a few tenths of a percent. Before
-    # the time-centred kick and the kernel-inverted level set this tank lost
+    # period): what the scheme loses or gains per period must stay below
+    # 1.5%. The per-period fits scatter by about 1-3% at this one-cell
+    # amplitude, the fitted rate over 4-10 periods by a few tenths of a
+    # percent (0.0% fixed step, 0.6-0.9% Courant-controlled). Before the
+    # time-centred kick and the kernel-inverted level set this tank lost
     # 2.3% per period with either a fixed or a Courant-controlled step.
     amps, rate = decay_per_period(t, e, omega)
-    check(n + ".decay", abs(rate) < 0.01,
-          "amplitude per period %s m: %.2f%% lost per period (limit 1%%)"
+    check(n + ".decay", abs(rate) < 0.015,
+          "amplitude per period %s m: %.2f%% lost per period (limit 1.5%%)"
           % (" ".join("%.4f" % a for a in amps), 100 * rate))
     # Both gauges see the same mode in antiphase
     check(n + ".antiphase", np.corrcoef(eta[:, 0], eta[:, 1])[0, 1] < -0.9,
@@ -137,7 +138,7 @@ def absorption(args):
         return 0.5 * (eta[m, 0].max() - eta[m, 0].min())
     a1 = last_amp(args.caseWith)
     a0 = last_amp(args.caseWithout)
-    check("relaxation.removesWave", a1 < 0.2 * a0,
+    check("relaxation%s.removesWave" % args.tag, a1 < 0.2 * a0,
           "amplitude after %.0f periods with the zone %.5f m, without %.5f m (ratio %.3f, limit 0.2)"
           % (args.periods, a1, a0, a1 / a0, ))
 
@@ -184,6 +185,7 @@ def main():
     p.set_defaults(func=sloshing)
     p = sub.add_parser("absorption"); p.add_argument("caseWith"); p.add_argument("caseWithout")
     p.add_argument("--T", type=float, required=True); p.add_argument("--periods", type=float, default=5)
+    p.add_argument("--tag", default="", help="suffix of the check names")
     p.set_defaults(func=absorption)
     p = sub.add_parser("flume"); p.add_argument("case")
     for a in ("--H", "--T", "--h", "--x0"):

@@ -301,6 +301,13 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     readTransport();
     readControls();
 
+    // A restarted run continues the leapfrog: the step before the restart
+    // is the time step written with the restart time
+    if (mesh.time().timeIndex() > 0)
+    {
+        lastDeltaT_ = mesh.time().deltaTValue();
+    }
+
     const word adv(getOrDefault<word>("advection", "RK2"));
     if (adv == "RK2")
     {

@@ -455,9 +455,36 @@ def test_converter(tmp):
           "|eta err| %.2e m (cell %g m) %s" % (err, cells, p.stderr.strip()))
 
 
+def test_near_field():
+    """Piston near field: the evanescent roots satisfy their dispersion
+    relation; the modes' horizontal velocities at the paddle add up to the
+    piston's uniform velocity (the same orthogonality gives the C_m of
+    piston_near_field); far away only the progressive wave is left."""
+    km = wa.evanescent_wavenumbers(OMEGA, DEPTH, 200)
+    res = np.max(np.abs(OMEGA ** 2 + wa.G * km * np.tan(km * DEPTH))) / OMEGA ** 2
+    check("nearfield_roots", res < 1e-9 and np.all(np.diff(km) > 0),
+          "200 roots of w^2 = -g k tan kh, largest relative residual %.1e" % res)
+    # u(0, z)/U = 4 sinh kh cosh k(h+z)/(sinh 2kh + 2kh)
+    #           + sum_m 4 sin k_m h cos k_m(h+z)/(sin 2k_m h + 2 k_m h)
+    z = np.linspace(-0.8 * DEPTH, -0.2 * DEPTH, 7)
+    u = (4 * math.sinh(K * DEPTH) * np.cosh(K * (DEPTH + z))
+         / (math.sinh(2 * K * DEPTH) + 2 * K * DEPTH))
+    u = u + (4 * np.sin(km * DEPTH)[None, :] * np.cos(np.outer(DEPTH + z, km))
+             / (np.sin(2 * km * DEPTH) + 2 * km * DEPTH)[None, :]).sum(axis=1)
+    err = np.max(np.abs(u - 1))
+    check("nearfield_pistonVelocity", err < 0.01,
+          "sum of 1 + 200 modes at the paddle, mid-depth: max |u/U - 1| = %.4f" % err)
+    B = wa.piston_near_field([0.5, 3.0, 20.0], OMEGA, DEPTH)
+    check("nearfield_amplitude", abs(B[2] - 1) < 1e-6 and abs(B[0]) > 1.2
+          and abs(B[1]) < 1,
+          "|B| = %.4f, %.4f, %.6f at 0.5, 3, 20 m from the paddle"
+          % tuple(abs(B)))
+
+
 def main():
     with tempfile.TemporaryDirectory(prefix="waveAnalysis_test_") as tmp:
         test_theory()
+        test_near_field()
         test_gauge_file(tmp)
         test_linear_wave()
         test_goda_suzuki()

@@ -307,6 +307,45 @@ def madsen_second_order(H, k, h):
     return S0, e2
 
 
+def evanescent_wavenumbers(omega, h, n, g=G):
+    """The first n roots k_m of w^2 = -g k tan(k h), k_m h in
+    ((m - 1/2) pi, m pi): the piston's evanescent modes (bisection)."""
+    w2 = omega * omega
+    ks = []
+    for m in range(1, n + 1):
+        a = ((m - 0.5) * math.pi + 1e-12) / h
+        b = (m * math.pi - 1e-12) / h
+        fa = w2 + g * a * math.tan(a * h)
+        for _ in range(200):
+            c = 0.5 * (a + b)
+            fc = w2 + g * c * math.tan(c * h)
+            if (fc > 0) == (fa > 0):
+                a, fa = c, fc
+            else:
+                b = c
+        ks.append(0.5 * (a + b))
+    return np.array(ks)
+
+
+def piston_near_field(x, omega, h, g=G, n_modes=60):
+    """Linear piston wavemaker with its evanescent modes (Havelock 1929):
+    eta = S/2 [C0 cos(k x - w t) + sum_m C_m exp(-k_m x) sin(w t)], with
+    C0 = 4 sinh^2 kh/(sinh 2kh + 2kh), C_m = 4 sin^2 k_m h/(sin 2 k_m h
+    + 2 k_m h), x from the paddle's mean position, X = S/2 sin w t.
+
+    Returns the complex first-harmonic amplitude relative to the
+    progressive wave, B(x) = 1 + i e^{-i k x} sum_m C_m e^{-k_m x}/C0, where
+    eta = Re(a B e^{i(kx - w t)}): |B| is the local height over the far-field
+    height, arg B the phase lead over the progressive wave."""
+    k = wavenumber(omega, h, g)
+    C0 = 4 * math.sinh(k * h) ** 2 / (math.sinh(2 * k * h) + 2 * k * h)
+    km = evanescent_wavenumbers(omega, h, n_modes, g)
+    Cm = 4 * np.sin(km * h) ** 2 / (np.sin(2 * km * h) + 2 * km * h)
+    x = np.atleast_1d(np.asarray(x, dtype=float))
+    ev = (Cm[None, :] * np.exp(-np.outer(x, km))).sum(axis=1)
+    return 1 + 1j * np.exp(-1j * k * x) * ev / C0
+
+
 def linear_eta(x, t, H, omega, k, x0=0.0, phase=0.0):
     """Progressive linear wave from a piston paddle at x0 (steady state).
 
@@ -790,6 +829,28 @@ def cmd_stats(a):
     return 0
 
 
+def cmd_nearfield(a):
+    """First-harmonic amplitude and phase at every gauge over [t0, t1]
+    against the piston's near field (Havelock): B = complex amplitude
+    times e^{-ikx} over a (a = H/2)."""
+    t, eta, pos = read_gauges(a.file)
+    omega = 2 * math.pi / a.T
+    k = wavenumber(omega, a.h, a.g)
+    m = (t >= a.t0) & (t <= a.t1)
+    print("#    x-x0   |B| num  |B| theory  ratio  arg num  arg theory (deg)")
+    for n in range(eta.shape[1]):
+        x = _gauge_x(pos, n) - a.x0
+        M = np.c_[np.cos(omega * t[m]), np.sin(omega * t[m]),
+                  np.ones(m.sum()), t[m]]
+        c = np.linalg.lstsq(M, eta[m, n], rcond=None)[0]
+        B = complex(c[0], c[1]) * np.exp(-1j * k * x) / (0.5 * a.H)
+        Bt = piston_near_field(x, omega, a.h, a.g)[0]
+        print("%9.3f %9.4f %10.4f %7.4f %8.2f %8.2f"
+              % (x, abs(B), abs(Bt), abs(B) / abs(Bt),
+                 math.degrees(np.angle(B)), math.degrees(np.angle(Bt))))
+    return 0
+
+
 def cmd_reflection(a):
     t, eta, pos = read_gauges(a.file)
     i, j = a.gauges
@@ -986,6 +1047,19 @@ def build_parser():
     f.add_argument("--dpi", type=int, default=150)
     f.add_argument("--out", required=True)
     f.set_defaults(func=cmd_plot_appendixA)
+
+    nf = sub.add_parser("nearfield",
+                        help="first harmonic at every gauge against the "
+                             "piston's near field (evanescent modes)")
+    nf.add_argument("file")
+    nf.add_argument("--H", type=float, required=True)
+    nf.add_argument("--T", type=float, required=True)
+    nf.add_argument("--h", type=float, required=True)
+    nf.add_argument("--x0", type=float, default=0.0, help="paddle mean position")
+    nf.add_argument("--t0", type=float, required=True)
+    nf.add_argument("--t1", type=float, required=True)
+    nf.add_argument("--g", type=float, default=G)
+    nf.set_defaults(func=cmd_nearfield)
 
     k = sub.add_parser("plot-kr", help="Kr against D/L (Fig. A.14 right)")
     k.add_argument("--cases", nargs="+", required=True, metavar="D/L:FILE")

@@ -481,10 +481,23 @@ def test_near_field():
           % tuple(abs(B)))
 
 
+def test_amplitude_decay():
+    """A cosine losing 2% per period, sampled at random steps, with a
+    second harmonic and an offset: the fitted rate is 2% per period."""
+    t = nonuniform_times(10.3 * T, 0.005, 0.03, 7)
+    e = (0.05 * 0.98 ** (t / T) * np.cos(OMEGA * t + 0.3)
+         + 0.004 * np.cos(2 * OMEGA * t) + 0.001)
+    amps, rate = wa.amplitude_decay(t, e, OMEGA)
+    check("amplitude_decay", len(amps) == 10 and abs(rate - 0.0202) < 0.001,
+          "%d periods, %.3f%% per period (exact -ln 0.98 = 2.020%%)"
+          % (len(amps), 100 * rate))
+
+
 def main():
     with tempfile.TemporaryDirectory(prefix="waveAnalysis_test_") as tmp:
         test_theory()
         test_near_field()
+        test_amplitude_decay()
         test_gauge_file(tmp)
         test_linear_wave()
         test_goda_suzuki()

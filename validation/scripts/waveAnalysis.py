@@ -692,6 +692,24 @@ def goda_suzuki(t, eta1, eta2, dl, omega, k, t0, t1, nharm=1):
             "t0": f1["t0"], "t1": f1["t1"]}
 
 
+def amplitude_decay(t, eta, omega):
+    """Amplitude of the harmonic at omega fitted (with a constant) over each
+    whole period from t[0], and the exponential decay rate per period of
+    those amplitudes (least squares on their logarithm): (amps, rate)."""
+    t = np.asarray(t, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    T = 2 * math.pi / omega
+    amps = []
+    for p in range(int((t[-1] - t[0]) / T + 1e-9)):
+        m = (t >= t[0] + p * T) & (t < t[0] + (p + 1) * T)
+        M = np.c_[np.cos(omega * t[m]), np.sin(omega * t[m]), np.ones(m.sum())]
+        c = np.linalg.lstsq(M, eta[m], rcond=None)[0]
+        amps.append(math.hypot(c[0], c[1]))
+    amps = np.array(amps)
+    rate = -np.polyfit(np.arange(len(amps)), np.log(amps), 1)[0]
+    return amps, rate
+
+
 def running_mean(t, eta, T):
     """Centred running mean over one period T at the samples where the
     window [t - T/2, t + T/2] lies inside the record: (tc, mean)."""

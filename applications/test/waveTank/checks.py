@@ -79,21 +79,6 @@ def paddle(args):
               % (tEnd, np.max(np.abs(X[rest])) if rest.any() else -1))
 
 
-def decay_per_period(t, e, omega):
-    """Amplitude of the harmonic at omega fitted over each whole period,
-    and the exponential decay rate per period of those amplitudes."""
-    T = 2 * np.pi / omega
-    amps = []
-    for p in range(int(t[-1] / T + 1e-9)):
-        m = (t >= p * T) & (t < (p + 1) * T)
-        M = np.c_[np.cos(omega * t[m]), np.sin(omega * t[m]), np.ones(m.sum())]
-        c = np.linalg.lstsq(M, e[m], rcond=None)[0]
-        amps.append(np.hypot(c[0], c[1]))
-    amps = np.array(amps)
-    rate = -np.polyfit(np.arange(len(amps)), np.log(amps), 1)[0]
-    return amps, rate
-
-
 def sloshing(args):
     t, eta, pos = wa.read_gauges(os.path.join(args.case, "postProcessing", "gauges"))
     e = eta[:, 0]
@@ -122,7 +107,7 @@ def sloshing(args):
     # percent (0.0% fixed step, 0.6-0.9% Courant-controlled). Before the
     # time-centred kick and the kernel-inverted level set this tank lost
     # 2.3% per period with either a fixed or a Courant-controlled step.
-    amps, rate = decay_per_period(t, e, omega)
+    amps, rate = wa.amplitude_decay(t, e, omega)
     check(n + ".decay", abs(rate) < 0.015,
           "amplitude per period %s m: %.2f%% lost per period (limit 1.5%%)"
           % (" ".join("%.4f" % a for a in amps), 100 * rate))

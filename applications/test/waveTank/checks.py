@@ -153,6 +153,20 @@ def flume(args):
           "fitted period %.4f s against %.4f s (%.2f%%, limit %.1f%%)"
           % (s["T_fit"], args.T, 100 * Terr, 100 * args.tolT))
 
+    # Particles the paddle overtakes each step (paddle.dat, column pushed),
+    # mean over the last two periods. The fluid moves with the paddle, so
+    # only the interpolation near its face lets a few through: below one
+    # per step. When they were put on the face they piled up in a layer
+    # that grew with every stroke (13 per step at 12-14 s here, over 100
+    # at 40 s in the 45 m tank) and took the water level down with it.
+    pad = np.loadtxt(os.path.join(args.case, "postProcessing", "paddle", "0",
+                                  "paddle.dat"), comments="#")
+    last = pad[pad[:, 0] >= pad[-1, 0] - 2 * args.T]
+    pushed = last[:, 3].mean()
+    check("flume.paddleFaceLayer", pushed < args.maxPushed,
+          "particles overtaken by the paddle: %.2f per step over the last two periods "
+          "(largest %d; limit %.1f)" % (pushed, last[:, 3].max(), args.maxPushed))
+
 
 def main():
     ap = argparse.ArgumentParser()
@@ -178,6 +192,7 @@ def main():
     p.add_argument("--gauge", type=int, default=0)
     p.add_argument("--tolH", type=float, default=0.05)
     p.add_argument("--tolT", type=float, default=0.01)
+    p.add_argument("--maxPushed", type=float, default=3)
     p.set_defaults(func=flume)
     args = ap.parse_args()
     try:

@@ -49,7 +49,9 @@ void Foam::freeSurface::update
     const labelList& cells = grid_.cellLabels();
 
     // Multilinear deposit on the cell centres; weight that would land on a
-    // cell that does not exist goes to the particle's own cell
+    // cell that does not exist, or lies wholly in a solid (a paddle moving
+    // through the grid), goes to the particle's own cell: next to a wall
+    // on a grid line a regular lattice then still gives alpha = 1
     const label nDim = grid_.nDim();
     label dims[3] = {0, 1, 2};
     {
@@ -92,7 +94,7 @@ void Foam::freeSurface::update
         for (label ci = 0; ci < nC; ++ci)
         {
             const label idx = base + off[ci];
-            if (cells[idx] >= 0)
+            if (cells[idx] >= 0 && cellFraction[idx] > 0)
             {
                 alpha_[idx] += w[ci];
             }
@@ -275,6 +277,20 @@ void Foam::freeSurface::writeAlpha(volScalarField& alpha) const
         }
     }
     alpha.correctBoundaryConditions();
+}
+
+
+Foam::scalar Foam::freeSurface::enclosedVolume() const
+{
+    const scalar h = cmptMin(grid_.spacing());
+    scalar v = 0;
+    forAll(phi_, c)
+    {
+        const scalar f = cellFraction_ ? (*cellFraction_)[c] : scalar(1);
+        if (f <= 0) continue;
+        v += f*min(max(0.5 - phi_[c]/h, scalar(0)), scalar(1));
+    }
+    return returnReduce(v, sumOp<scalar>())*grid_.cellVolume();
 }
 
 

@@ -163,6 +163,13 @@ public:
         //  the particle volume fraction clipped to [0, 1], times the fluid
         //  fraction in cut cells
         void writeAlpha(volScalarField& alpha) const;
+
+        //- Liquid volume enclosed by the level set: each cell's fluid
+        //  volume times its filling 1/2 - phi/h (clipped to [0, 1]),
+        //  exact for a plane surface along a grid direction. Against the
+        //  particle volume (conserved), it shows a compression or
+        //  expansion of the particles as a change of the water level.
+        scalar enclosedVolume() const;
 };
 
 

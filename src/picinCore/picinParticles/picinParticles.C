@@ -211,13 +211,30 @@ void Foam::picinParticles::advect
 }
 
 
-void Foam::picinParticles::displace(const faceVelocity& D)
+void Foam::picinParticles::displace
+(
+    const faceVelocity& D,
+    const FixedList<scalarField, 3>* u
+)
 {
-    forAll(x_, i)
+    if (u)
     {
-        point x(x_[i] + D.interpolate(x_[i]));
-        cell_[i] = locate(x, x_[i]);
-        x_[i] = x;
+        forAll(x_, i)
+        {
+            point x(x_[i] + D.interpolate(x_[i]));
+            cell_[i] = locate(x, x_[i]);
+            u_[i] += D.interpolate(*u, x) - D.interpolate(*u, x_[i]);
+            x_[i] = x;
+        }
+    }
+    else
+    {
+        forAll(x_, i)
+        {
+            point x(x_[i] + D.interpolate(x_[i]));
+            cell_[i] = locate(x, x_[i]);
+            x_[i] = x;
+        }
     }
 }
 

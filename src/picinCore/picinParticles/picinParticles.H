@@ -194,8 +194,16 @@ public:
                 const label order
             );
 
-            //- Move every particle by the displacement field D
-            void displace(const faceVelocity& D);
+            //- Move every particle by the displacement field D. Given the
+            //  grid velocity u (same layout as D), each particle also takes
+            //  the change of u along its displacement, so that it carries
+            //  its velocity relative to the flow rather than the flow's
+            //  velocity at the old position
+            void displace
+            (
+                const faceVelocity& D,
+                const FixedList<scalarField, 3>* u = nullptr
+            );
 
             //- Recompute the cell of every particle (after moving them)
             void updateCells();

@@ -202,6 +202,11 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     advectionOrder_(2),
     nExtrapolate_(getOrDefault<label>("extrapolationLayers", -1)),
     densityRelax_(getOrDefault<scalar>("densityCorrection", 0.05)),
+    densityCarryVelocity_(getOrDefault<bool>("densityCarryVelocity", true)),
+    volume0_(-1),
+    volumeNow_(-1),
+    volumeIndex_(-1),
+    writeParticleFraction_(getOrDefault<bool>("writeParticleFraction", false)),
     centredKick_(getOrDefault<bool>("centredKick", true)),
     lastDeltaT_(-1),
     kickDeltaT_(0),
@@ -503,6 +508,14 @@ void Foam::picinSolver::reconstructSurface()
     startClock();
     surface_.update(particles_, U_.cellFraction(), &U_);
     surfaceUpToDate_ = true;
+    // The first reconstruction of a step (from the particles at its
+    // start) gives the volume for the log
+    if (mesh_.time().timeIndex() != volumeIndex_)
+    {
+        volumeNow_ = surface_.enclosedVolume();
+        if (volume0_ < 0) volume0_ = volumeNow_;
+        volumeIndex_ = mesh_.time().timeIndex();
+    }
     stopClock(SURFACE);
 }
 
@@ -595,12 +608,29 @@ void Foam::picinSolver::correctParticleDensity()
     reconstructSurface();
 
     startClock();
-    // The face velocities are not needed any more this step: their arrays
-    // carry the displacement
+    // The face arrays carry the displacement; the projected velocity is
+    // kept aside and put back for the models and the reseeding that follow
+    // (reseeded particles took the displacement as their velocity before)
+    for (direction d = 0; d < 3; ++d)
+    {
+        uOld_[d] = U_.u(d);
+        validSave_[d] = U_.valid(d);
+    }
     projection_.solveDensity(U_, surface_, q_, densityRelax_);
     U_.extrapolate(2);
     U_.closeSolids();
-    particles_.displace(U_);
+
+    // A particle moved across the flow keeps its velocity relative to the
+    // flow: without that, the correction mixes the velocities of
+    // neighbouring particles (a small damping: 45 m tank, FLIP, first
+    // harmonic 5 m from the paddle 1.9% higher with it, 7.5 m 0.5%)
+    particles_.displace(U_, densityCarryVelocity_ ? &uOld_ : nullptr);
+
+    for (direction d = 0; d < 3; ++d)
+    {
+        U_.u(d) = uOld_[d];
+        U_.valid(d) = validSave_[d];
+    }
     surfaceUpToDate_ = false;
     stopClock(DENSITY);
 }
@@ -629,6 +659,11 @@ void Foam::picinSolver::report() const
     Info<< "Particles: " << returnReduce(particles_.size(), sumOp<label>())
         << "  liquid cells: "
         << returnReduce(surface_.nLiquid(), sumOp<label>());
+    if (volume0_ > 0)
+    {
+        Info<< "  level-set volume: "
+            << 100*(volumeNow_/volume0_ - 1) << "%";
+    }
     const label nAdd = returnReduce(particles_.nAdded(), sumOp<label>());
     const label nRem = returnReduce(particles_.nRemoved(), sumOp<label>());
     const label nCl = returnReduce(particles_.nClamped(), sumOp<label>());
@@ -653,6 +688,35 @@ void Foam::picinSolver::write()
 
     U_.reconstruct(Uc_);
     currentSurface().writeAlpha(alpha_);
+
+    if (writeParticleFraction_)
+    {
+        // The unclipped particle volume fraction, to inspect the particle
+        // density (1 where the particles are at their seeded spacing; in
+        // cut cells relative to their fluid part)
+        volScalarField pf
+        (
+            IOobject
+            (
+                "particleFraction",
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE
+            ),
+            mesh_,
+            dimensionedScalar(dimless, Zero),
+            zeroGradientFvPatchScalarField::typeName
+        );
+        const scalarField& a = surface_.alpha();
+        scalarField& pfi = pf.primitiveFieldRef();
+        forAll(pfi, celli)
+        {
+            pfi[celli] = a[grid_.cellIndex(celli)];
+        }
+        pf.correctBoundaryConditions();
+        pf.write();
+    }
 
     const vectorField& C = mesh_.C().primitiveField();
     const scalarField& p = p_.primitiveField();

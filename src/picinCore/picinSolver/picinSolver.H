@@ -41,7 +41,11 @@ Description
         minParticlesPerCell 2;
         maxParticlesPerCell 16;
         extrapolationLayers 4;
-        densityCorrection   0.5;        // relaxation factor in (0, 1], 0: off
+        densityCorrection   0.05;       // relaxation factor in [0, 1], 0: off
+        densityCarryVelocity true;      // displaced particles take the
+                                        // flow's velocity change with them
+        writeParticleFraction false;    // write the unclipped particle
+                                        // volume fraction particleFraction
         thetaMin            0.01;       // smallest ghost-fluid fraction
         phase               water;      // seeds from 0/alpha.water
         cloudName           particles;
@@ -126,6 +130,21 @@ private:
         //- Relaxation factor of the particle density correction (0: off)
         scalar densityRelax_;
 
+        //- A particle moved by the density correction takes the change of
+        //  the grid velocity along its displacement
+        bool densityCarryVelocity_;
+
+        //- Liquid volume enclosed by the level set at the first step of
+        //  this run (-1 before), for the log
+        scalar volume0_;
+
+        //- The same at the start of the current step, and its time index
+        scalar volumeNow_;
+        label volumeIndex_;
+
+        //- Write the particle volume fraction (field particleFraction)
+        bool writeParticleFraction_;
+
         //- Time-centred kick: the forces act over the mean of the last
         //  and the current time step (variable-step leapfrog); false:
         //  over the current step
@@ -143,8 +162,13 @@ private:
         //- MAC velocity
         faceVelocity U_;
 
-        //- Face velocity after particleToGrid (FLIP needs it)
+        //- Face velocity after particleToGrid (FLIP needs it); after the
+        //  transfer to the particles, scratch for the projected velocity
         FixedList<scalarField, 3> uOld_;
+
+        //- Valid flags of the projected velocity, kept over the density
+        //  correction
+        FixedList<List<bool>, 3> validSave_;
 
         //- Free surface
         freeSurface surface_;

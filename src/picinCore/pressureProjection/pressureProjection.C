@@ -263,6 +263,95 @@ Foam::solverPerformance Foam::pressureProjection::solve
 }
 
 
+void Foam::pressureProjection::markNearSolid(const scalarField& cellFraction)
+{
+    const labelList& cells = grid_.cellLabels();
+    nearSolid_.setSize(cells.size());
+    forAll(cells, c)
+    {
+        nearSolid_[c] = cells[c] >= 0 && cellFraction[c] < 1;
+    }
+
+    // Dilate by one cell along each solved direction in turn: the union
+    // is the whole 3^nDim block
+    const labelVector n(grid_.n());
+    const label stride[3] = {1, n.x(), n.x()*n.y()};
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (!grid_.solved(d)) continue;
+        mark_ = nearSolid_;
+        forAll(mark_, c)
+        {
+            if (mark_[c] || cells[c] < 0) continue;
+            const label i = grid_.ijk(c)[d];
+            if
+            (
+                (i > 0 && mark_[c - stride[d]])
+             || (i < n[d] - 1 && mark_[c + stride[d]])
+            )
+            {
+                nearSolid_[c] = true;
+            }
+        }
+    }
+}
+
+
+Foam::scalar Foam::pressureProjection::referenceFraction
+(
+    const label c,
+    const scalarField& cellFraction
+) const
+{
+    static const scalar K[3] = {0.125, 0.75, 0.125};
+    const labelList& cells = grid_.cellLabels();
+    const labelVector n(grid_.n());
+    const label stride[3] = {1, n.x(), n.x()*n.y()};
+    const labelVector ijk(grid_.ijk(c));
+
+    label lo[3], hi[3];
+    for (direction d = 0; d < 3; ++d)
+    {
+        lo[d] = grid_.solved(d) ? -1 : 0;
+        hi[d] = grid_.solved(d) ? 1 : 0;
+    }
+
+    // Fluid of the neighbours m reaching c, and the weight the fluid of c
+    // loses to neighbours that cannot take it (folded back into c)
+    scalar ref = 0, folded = 0;
+    for (label k = lo[2]; k <= hi[2]; ++k)
+    {
+        for (label j = lo[1]; j <= hi[1]; ++j)
+        {
+            for (label i = lo[0]; i <= hi[0]; ++i)
+            {
+                const scalar w = K[i + 1]*K[j + 1]*K[k + 1]
+                   /((grid_.solved(0) ? 1 : 0.75)
+                    *(grid_.solved(1) ? 1 : 0.75)
+                    *(grid_.solved(2) ? 1 : 0.75));
+                const labelVector m(ijk.x() + i, ijk.y() + j, ijk.z() + k);
+                bool exists = true;
+                for (direction d = 0; d < 3; ++d)
+                {
+                    if (m[d] < 0 || m[d] >= n[d]) exists = false;
+                }
+                const label mi =
+                    exists ? c + i*stride[0] + j*stride[1] + k*stride[2] : -1;
+                if (exists && cells[mi] >= 0 && cellFraction[mi] > 0)
+                {
+                    ref += w*cellFraction[mi];
+                }
+                else
+                {
+                    folded += w;
+                }
+            }
+        }
+    }
+    return ref + folded*cellFraction[c];
+}
+
+
 Foam::solverPerformance Foam::pressureProjection::solveDensity
 (
     faceVelocity& D,
@@ -280,15 +369,29 @@ Foam::solverPerformance Foam::pressureProjection::solveDensity
     const scalarField& alpha = surface.alpha();
 
     const faceVelocity& U = D;
+    markNearSolid(U.cellFraction());
     fvScalarMatrix qEqn(q, q.dimensions()/dimArea);
     scalarField& source = qEqn.source();
     forAll(source, celli)
     {
         const label c = grid_.cellIndex(celli);
         scalar s = 0;
-        if (U.cellFraction()[c] < 1)
+        if (nearSolid_[c])
         {
-            // Cut cells: their particle share is only approximate
+            // Cut cells, and the cells whose kernel reaches into one: a
+            // uniform filling does not give alpha = 1 there (next to a cut
+            // cell less than half open, down to 7/8), so the density is
+            // taken against the reference filling, and only its excess is
+            // relieved: the reference is approximate, and filling up
+            // would pump particles against the solid. (Left alone, the
+            // particles the paddle overtakes piled up at its face in a
+            // layer that grew with every stroke, and the level fell.)
+            const scalar f = U.cellFraction()[c];
+            if (f > 0 && liquid[c])
+            {
+                const scalar ref = referenceFraction(c, U.cellFraction());
+                s = max(alpha[c]*f/max(ref, SMALL) - 1, scalar(0));
+            }
         }
         else if (interior[c])
         {

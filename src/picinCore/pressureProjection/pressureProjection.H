@@ -67,6 +67,11 @@ class pressureProjection
         //- Divergence per structured cell of the last projection
         scalarField div_;
 
+        //- Cells whose kernel neighbourhood (the 3^nDim block) holds a cut
+        //  or solid cell, and scratch for building it
+        List<bool> nearSolid_;
+        List<bool> mark_;
+
 
 public:
 
@@ -76,6 +81,23 @@ public:
 
 
     // Member Functions
+
+        //- Mark in nearSolid_ the cells within one cell (faces, edges and
+        //  corners) of a cell with fluid fraction below 1
+        void markNearSolid(const scalarField& cellFraction);
+
+        //- Particle volume fraction (relative to the whole cell) that a
+        //  uniform filling of the fluid gives cell c, with each cell's
+        //  fluid spread evenly over it: the hat kernel's cell moments
+        //  (3/4 own, 1/8 each neighbour, per direction), and the weight
+        //  bound for cells that do not exist or are wholly solid folded
+        //  back, as freeSurface does. 1 away from solids; exact next to
+        //  walls on grid lines, approximate at cut cells.
+        scalar referenceFraction
+        (
+            const label c,
+            const scalarField& cellFraction
+        ) const;
 
         //- Divergence of the face flux per structured cell
         void divergence(const faceVelocity& U, scalarField& div) const;

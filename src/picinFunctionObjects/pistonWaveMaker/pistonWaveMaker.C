@@ -519,8 +519,12 @@ void Foam::functionObjects::pistonWaveMaker::endStep(picinSolver&)
     {
         if (p.x()[i][axis_] < xMin)
         {
+            // Mirrored at the face (at most a cell deep): the particles
+            // the paddle overtook keep their spacing. Put on the face
+            // itself, they would pile up there in a sheet that grows with
+            // every stroke.
             point x(p.x()[i]);
-            x[axis_] = xMin;
+            x[axis_] = xMin + min(xMin - x[axis_], h);
             p.moveTo(i, x);
             p.u()[i][axis_] = max(p.u()[i][axis_], U_);
             ++nPushed_;

@@ -155,10 +155,11 @@ def flume(args):
 
     # Particles the paddle overtakes each step (paddle.dat, column pushed),
     # mean over the last two periods. The fluid moves with the paddle, so
-    # only the interpolation near its face lets a few through: below one
-    # per step. When they were put on the face they piled up in a layer
-    # that grew with every stroke (13 per step at 12-14 s here, over 100
-    # at 40 s in the 45 m tank) and took the water level down with it.
+    # only the interpolation near its face lets a few through: 0.3 per step
+    # with FLIP, 2 with APIC, of about 440 in a column. When they were put
+    # on the face they piled up in a layer that grew with every stroke (at
+    # 12-16 s here 34 per step with FLIP and 113 with APIC, over 100 at
+    # 40 s in the 45 m tank) and took the water level down with it.
     pad = np.loadtxt(os.path.join(args.case, "postProcessing", "paddle", "0",
                                   "paddle.dat"), comments="#")
     last = pad[pad[:, 0] >= pad[-1, 0] - 2 * args.T]
@@ -192,7 +193,7 @@ def main():
     p.add_argument("--gauge", type=int, default=0)
     p.add_argument("--tolH", type=float, default=0.05)
     p.add_argument("--tolT", type=float, default=0.01)
-    p.add_argument("--maxPushed", type=float, default=3)
+    p.add_argument("--maxPushed", type=float, default=10)
     p.set_defaults(func=flume)
     args = ap.parse_args()
     try:

@@ -20,7 +20,10 @@ Description
     the plane are closed and carry the paddle velocity; faces across the
     axis in the cell the plane cuts are open in proportion to the fluid
     part (cut cells, Batty et al. 2007), so the projection pushes the fluid
-    with the paddle. Particles never cross it.
+    with the paddle. Particles never cross it: the few that the
+    interpolated velocity near the face lets the paddle overtake in a step
+    are mirrored at the face (at most a cell deep), which keeps their
+    spacing; put on the face, they would pile up there stroke by stroke.
 
     Displacement (first-order wavemaker theory, seed eqs. 6-7):
         X(t) = (H/(2C)) sin(w t),   C = 4 sinh^2(kh)/(2kh + sinh 2kh),
@@ -36,7 +39,8 @@ Description
     The face velocity of a step is (x_p(t) - x_p(t - dt))/dt, so the
     volume the paddle sweeps is exactly the volume it pushes.
 
-    Writes postProcessing/<name>/<startTime>/paddle.dat: time, X, velocity.
+    Writes postProcessing/<name>/<startTime>/paddle.dat: time, X, velocity,
+    and the number of particles pushed out of the paddle in the step.
 
 Usage
     \verbatim

@@ -217,24 +217,15 @@ void Foam::picinParticles::displace
     const FixedList<scalarField, 3>* u
 )
 {
-    if (u)
+    forAll(x_, i)
     {
-        forAll(x_, i)
+        point x(x_[i] + D.interpolate(x_[i]));
+        cell_[i] = locate(x, x_[i]);
+        if (u)
         {
-            point x(x_[i] + D.interpolate(x_[i]));
-            cell_[i] = locate(x, x_[i]);
             u_[i] += D.interpolate(*u, x) - D.interpolate(*u, x_[i]);
-            x_[i] = x;
         }
-    }
-    else
-    {
-        forAll(x_, i)
-        {
-            point x(x_[i] + D.interpolate(x_[i]));
-            cell_[i] = locate(x, x_[i]);
-            x_[i] = x;
-        }
+        x_[i] = x;
     }
 }
 

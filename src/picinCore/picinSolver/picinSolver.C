@@ -344,6 +344,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     for (direction d = 0; d < 3; ++d)
     {
         uOld_[d].setSize(U_.u(d).size(), 0);
+        validSave_[d].setSize(U_.valid(d).size(), false);
     }
 
     Info<< "picinFoam grid: " << grid_.globalN() << " cells of "
@@ -609,12 +610,13 @@ void Foam::picinSolver::correctParticleDensity()
 
     startClock();
     // The face arrays carry the displacement; the projected velocity is
-    // kept aside and put back for the models and the reseeding that follow
-    // (reseeded particles took the displacement as their velocity before)
+    // swapped aside (uOld_ is not needed after gridToParticle) and back for
+    // the models and the reseeding that follow (reseeded particles took
+    // the displacement as their velocity before)
     for (direction d = 0; d < 3; ++d)
     {
-        uOld_[d] = U_.u(d);
-        validSave_[d] = U_.valid(d);
+        uOld_[d].swap(U_.u(d));
+        validSave_[d].swap(U_.valid(d));
     }
     projection_.solveDensity(U_, surface_, q_, densityRelax_);
     U_.extrapolate(2);
@@ -628,8 +630,8 @@ void Foam::picinSolver::correctParticleDensity()
 
     for (direction d = 0; d < 3; ++d)
     {
-        U_.u(d) = uOld_[d];
-        U_.valid(d) = validSave_[d];
+        uOld_[d].swap(U_.u(d));
+        validSave_[d].swap(U_.valid(d));
     }
     surfaceUpToDate_ = false;
     stopClock(DENSITY);

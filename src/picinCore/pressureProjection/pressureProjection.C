@@ -24,6 +24,37 @@ Foam::pressureProjection::pressureProjection(const uniformGrid& grid)
         faceDir_[facei] = grid_.faceDir(facei);
         faceIdx_[facei] = grid_.faceIndexOf(facei);
     }
+
+    // The 3^nDim block of offsets, and the hat kernel's cell moments for
+    // each: 3/4 for the own cell and 1/8 for either neighbour, per solved
+    // direction
+    static const scalar K[3] = {0.125, 0.75, 0.125};
+    labelVector lo(Zero), hi(Zero);
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (grid_.solved(d))
+        {
+            lo[d] = -1;
+            hi[d] = 1;
+        }
+    }
+    labelVector o;
+    for (o.z() = lo.z(); o.z() <= hi.z(); ++o.z())
+    {
+        for (o.y() = lo.y(); o.y() <= hi.y(); ++o.y())
+        {
+            for (o.x() = lo.x(); o.x() <= hi.x(); ++o.x())
+            {
+                scalar w = 1;
+                for (direction d = 0; d < 3; ++d)
+                {
+                    if (grid_.solved(d)) w *= K[o[d] + 1];
+                }
+                block_.append(o);
+                blockWeight_.append(w);
+            }
+        }
+    }
 }
 
 
@@ -265,33 +296,19 @@ Foam::solverPerformance Foam::pressureProjection::solve
 
 void Foam::pressureProjection::markNearSolid(const scalarField& cellFraction)
 {
+    // The blocks around the cut and solid cells (few: a paddle's column or
+    // a structure's outline; none, and nothing to do, without solids)
     const labelList& cells = grid_.cellLabels();
     nearSolid_.setSize(cells.size());
+    nearSolid_ = false;
     forAll(cells, c)
     {
-        nearSolid_[c] = cells[c] >= 0 && cellFraction[c] < 1;
-    }
-
-    // Dilate by one cell along each solved direction in turn: the union
-    // is the whole 3^nDim block
-    const labelVector n(grid_.n());
-    const label stride[3] = {1, n.x(), n.x()*n.y()};
-    for (direction d = 0; d < 3; ++d)
-    {
-        if (!grid_.solved(d)) continue;
-        mark_ = nearSolid_;
-        forAll(mark_, c)
+        if (cells[c] < 0 || cellFraction[c] >= 1) continue;
+        const labelVector ijk(grid_.ijk(c));
+        for (const labelVector& o : block_)
         {
-            if (mark_[c] || cells[c] < 0) continue;
-            const label i = grid_.ijk(c)[d];
-            if
-            (
-                (i > 0 && mark_[c - stride[d]])
-             || (i < n[d] - 1 && mark_[c + stride[d]])
-            )
-            {
-                nearSolid_[c] = true;
-            }
+            const labelVector m(ijk + o);
+            if (grid_.inBox(m)) nearSolid_[grid_.index(m)] = true;
         }
     }
 }
@@ -303,49 +320,22 @@ Foam::scalar Foam::pressureProjection::referenceFraction
     const scalarField& cellFraction
 ) const
 {
-    static const scalar K[3] = {0.125, 0.75, 0.125};
-    const labelList& cells = grid_.cellLabels();
-    const labelVector n(grid_.n());
-    const label stride[3] = {1, n.x(), n.x()*n.y()};
-    const labelVector ijk(grid_.ijk(c));
-
-    label lo[3], hi[3];
-    for (direction d = 0; d < 3; ++d)
-    {
-        lo[d] = grid_.solved(d) ? -1 : 0;
-        hi[d] = grid_.solved(d) ? 1 : 0;
-    }
-
-    // Fluid of the neighbours m reaching c, and the weight the fluid of c
+    // Fluid of the neighbours reaching c, and the weight the fluid of c
     // loses to neighbours that cannot take it (folded back into c)
+    const labelList& cells = grid_.cellLabels();
+    const labelVector ijk(grid_.ijk(c));
     scalar ref = 0, folded = 0;
-    for (label k = lo[2]; k <= hi[2]; ++k)
+    forAll(block_, bi)
     {
-        for (label j = lo[1]; j <= hi[1]; ++j)
+        const labelVector m(ijk + block_[bi]);
+        const label mi = grid_.inBox(m) ? grid_.index(m) : -1;
+        if (mi >= 0 && cells[mi] >= 0 && cellFraction[mi] > 0)
         {
-            for (label i = lo[0]; i <= hi[0]; ++i)
-            {
-                const scalar w = K[i + 1]*K[j + 1]*K[k + 1]
-                   /((grid_.solved(0) ? 1 : 0.75)
-                    *(grid_.solved(1) ? 1 : 0.75)
-                    *(grid_.solved(2) ? 1 : 0.75));
-                const labelVector m(ijk.x() + i, ijk.y() + j, ijk.z() + k);
-                bool exists = true;
-                for (direction d = 0; d < 3; ++d)
-                {
-                    if (m[d] < 0 || m[d] >= n[d]) exists = false;
-                }
-                const label mi =
-                    exists ? c + i*stride[0] + j*stride[1] + k*stride[2] : -1;
-                if (exists && cells[mi] >= 0 && cellFraction[mi] > 0)
-                {
-                    ref += w*cellFraction[mi];
-                }
-                else
-                {
-                    folded += w;
-                }
-            }
+            ref += blockWeight_[bi]*cellFraction[mi];
+        }
+        else
+        {
+            folded += blockWeight_[bi];
         }
     }
     return ref + folded*cellFraction[c];

@@ -41,6 +41,7 @@ SourceFiles
 #include "faceVelocity.H"
 #include "freeSurface.H"
 #include "fvMatrices.H"
+#include "DynamicList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -68,19 +69,17 @@ class pressureProjection
         scalarField div_;
 
         //- Cells whose kernel neighbourhood (the 3^nDim block) holds a cut
-        //  or solid cell, and scratch for building it
+        //  or solid cell
         List<bool> nearSolid_;
-        List<bool> mark_;
+
+        //- Offsets of the 3^nDim block and the hat kernel's cell moments
+        //  for each (the share of a uniform filling of the neighbour that
+        //  lands on the centre cell)
+        DynamicList<labelVector> block_;
+        DynamicList<scalar> blockWeight_;
 
 
-public:
-
-    // Constructors
-
-        explicit pressureProjection(const uniformGrid& grid);
-
-
-    // Member Functions
+    // Private Member Functions
 
         //- Mark in nearSolid_ the cells within one cell (faces, edges and
         //  corners) of a cell with fluid fraction below 1
@@ -98,6 +97,16 @@ public:
             const label c,
             const scalarField& cellFraction
         ) const;
+
+
+public:
+
+    // Constructors
+
+        explicit pressureProjection(const uniformGrid& grid);
+
+
+    // Member Functions
 
         //- Divergence of the face flux per structured cell
         void divergence(const faceVelocity& U, scalarField& div) const;

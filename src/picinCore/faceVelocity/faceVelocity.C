@@ -9,47 +9,12 @@ License
 
 #include "faceVelocity.H"
 
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-void Foam::faceVelocity::calcOpen()
-{
-    const fvMesh& mesh = grid_.mesh();
-    const label nInternal = mesh.nInternalFaces();
-
-    for (direction d = 0; d < 3; ++d)
-    {
-        if (!grid_.solved(d)) continue;
-        const labelList& fl = grid_.faceLabels(d);
-        scalarField& A = open_[d];
-        forAll(fl, idx)
-        {
-            // Internal faces are open; boundary faces are walls, except
-            // coupled (processor) faces which are open
-            const label facei = fl[idx];
-            if (facei < 0)
-            {
-                A[idx] = 0;
-            }
-            else if (facei < nInternal)
-            {
-                A[idx] = 1;
-            }
-            else
-            {
-                const label patchi =
-                    mesh.boundaryMesh().whichPatch(facei);
-                A[idx] = mesh.boundaryMesh()[patchi].coupled() ? 1 : 0;
-            }
-        }
-    }
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::faceVelocity::faceVelocity(const uniformGrid& grid)
+Foam::faceVelocity::faceVelocity(const solidGeometry& solids)
 :
-    grid_(grid)
+    grid_(solids.grid()),
+    solids_(solids)
 {
     for (direction d = 0; d < 3; ++d)
     {
@@ -57,8 +22,6 @@ Foam::faceVelocity::faceVelocity(const uniformGrid& grid)
         u_[d].setSize(n, 0);
         weight_[d].setSize(n, 0);
         valid_[d].setSize(n, false);
-        open_[d].setSize(n, 0);
-        uSolid_[d].setSize(n, 0);
     }
 
     // Corners of the multilinear stencil in the solved directions
@@ -93,31 +56,10 @@ Foam::faceVelocity::faceVelocity(const uniformGrid& grid)
             cornerOffset_[d][ci] = c.x() + nf.x()*(c.y() + nf.y()*c.z());
         }
     }
-
-    calcOpen();
-
-    cellFractionStatic_.setSize(grid_.nIndex());
-    forAll(cellFractionStatic_, c)
-    {
-        cellFractionStatic_[c] = grid_.cellLabel(c) >= 0 ? 1 : 0;
-    }
-    cellFraction_ = cellFractionStatic_;
-    openStatic_ = open_;
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-void Foam::faceVelocity::resetSolids()
-{
-    for (direction d = 0; d < 3; ++d)
-    {
-        open_[d] = openStatic_[d];
-        uSolid_[d] = 0;
-    }
-    cellFraction_ = cellFractionStatic_;
-}
-
 
 void Foam::faceVelocity::clear()
 {
@@ -279,8 +221,8 @@ void Foam::faceVelocity::constrain()
     for (direction d = 0; d < 3; ++d)
     {
         scalarField& ud = u_[d];
-        const scalarField& A = open_[d];
-        const scalarField& us = uSolid_[d];
+        const scalarField& A = solids_.open(d);
+        const scalarField& us = solids_.uSolid(d);
         forAll(ud, idx)
         {
             if (A[idx] < 1)
@@ -297,7 +239,7 @@ void Foam::faceVelocity::closeSolids()
     for (direction d = 0; d < 3; ++d)
     {
         scalarField& ud = u_[d];
-        const scalarField& A = open_[d];
+        const scalarField& A = solids_.open(d);
         forAll(ud, idx)
         {
             if (A[idx] < 1) ud[idx] *= A[idx];

@@ -16,13 +16,10 @@ Description
 
       - weight: the particle weight gathered by the last transfer,
       - valid:  faces whose value is known (transferred or projected),
-      - open:   the open fraction A_f in [0,1] of each face (0 on walls and
-                outside the mesh; cut cells and moving solids lower it),
-      - uSolid: the normal velocity of the solid on (partly) closed faces,
-    - cellFraction: the fluid volume fraction of each cell (cut cells).
 
-    The fixed geometry (walls, regions left out of the mesh) is kept apart
-    so that moving solids can cut into it afresh every step.
+    and, read from the solidGeometry that owns them, the open fraction A_f
+    of each face, the solid velocity on (partly) closed faces and the fluid
+    fraction of each cell.
 
     Interpolation is multilinear on the staggered positions, O(1) per point.
 
@@ -35,6 +32,7 @@ SourceFiles
 #define faceVelocity_H
 
 #include "uniformGrid.H"
+#include "solidGeometry.H"
 #include "volFields.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -52,6 +50,9 @@ class faceVelocity
 
         const uniformGrid& grid_;
 
+        //- The solids: open fractions, solid velocities, cell fractions
+        const solidGeometry& solids_;
+
         //- Face-normal velocity per direction
         FixedList<scalarField, 3> u_;
 
@@ -60,21 +61,6 @@ class faceVelocity
 
         //- Known value
         FixedList<List<bool>, 3> valid_;
-
-        //- Open fraction
-        FixedList<scalarField, 3> open_;
-
-        //- Solid normal velocity on (partly) closed faces
-        FixedList<scalarField, 3> uSolid_;
-
-        //- Open fractions of the fixed geometry (mesh walls, cut cells)
-        FixedList<scalarField, 3> openStatic_;
-
-        //- Fluid volume fraction per structured cell (0: no cell or solid)
-        scalarField cellFraction_;
-
-        //- Same for the fixed geometry
-        scalarField cellFractionStatic_;
 
         //- Offsets of the 2^nDim stencil corners
         List<labelVector> corners_;
@@ -94,17 +80,11 @@ class faceVelocity
         List<bool> queued_;
 
 
-    // Private Member Functions
-
-        //- Set the open fractions from the mesh: 1 on internal faces
-        void calcOpen();
-
-
 public:
 
     // Constructors
 
-        explicit faceVelocity(const uniformGrid& grid);
+        explicit faceVelocity(const solidGeometry& solids);
 
 
     // Member Functions
@@ -119,28 +99,26 @@ public:
         List<bool>& valid(const direction d) { return valid_[d]; }
         const List<bool>& valid(const direction d) const { return valid_[d]; }
 
-        scalarField& open(const direction d) { return open_[d]; }
-        const scalarField& open(const direction d) const { return open_[d]; }
+        //- The solids
+        const solidGeometry& solids() const { return solids_; }
 
-        scalarField& uSolid(const direction d) { return uSolid_[d]; }
+        //- Open fraction of the faces of direction d
+        const scalarField& open(const direction d) const
+        {
+            return solids_.open(d);
+        }
+
+        //- Solid normal velocity on the faces of direction d
         const scalarField& uSolid(const direction d) const
         {
-            return uSolid_[d];
+            return solids_.uSolid(d);
         }
 
         //- Fluid volume fraction per structured cell
-        scalarField& cellFraction() { return cellFraction_; }
-        const scalarField& cellFraction() const { return cellFraction_; }
-
-        //- Open fractions of the fixed geometry
-        const scalarField& openStatic(const direction d) const
+        const scalarField& cellFraction() const
         {
-            return openStatic_[d];
+            return solids_.cellFraction();
         }
-
-        //- Back to the fixed geometry: open fractions, cell fractions,
-        //  zero solid velocity (moving solids then cut into it)
-        void resetSolids();
 
         //- Number of stencil corners
         label nCorners() const { return nCorners_; }

@@ -71,6 +71,9 @@ public:
         //- Act in this solver's steps from now on
         void attach(picinSolver& solver);
 
+        //- The solver this model acts in (null once the solver is gone)
+        picinSolver* solver() const { return solver_; }
+
 
     // Member Functions
 

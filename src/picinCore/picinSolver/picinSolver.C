@@ -168,10 +168,17 @@ void Foam::picinSolver::initParticles()
     );
 
     particles_.seed(alpha0, U0, g_);
+    const label nInSolids = solids_.removeInside(particles_);
 
     Info<< "Seeded " << returnReduce(particles_.size(), sumOp<label>())
         << " particles from " << alphaName << " ("
-        << particles_.particlesPerCell() << " per cell)" << endl;
+        << particles_.particlesPerCell() << " per cell";
+    if (solids_.any())
+    {
+        Info<< "; " << returnReduce(nInSolids, sumOp<label>())
+            << " that fell inside solids left out";
+    }
+    Info<< ")" << endl;
 }
 
 
@@ -211,7 +218,8 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     lastDeltaT_(-1),
     kickDeltaT_(0),
     particles_(grid_, *this),
-    U_(grid_),
+    solids_(grid_),
+    U_(solids_),
     surface_(grid_, *this),
     projection_(grid_),
     transfer_(particleTransfer::New(grid_, *this)),
@@ -476,11 +484,11 @@ void Foam::picinSolver::updateSolids()
     {
         return;
     }
-    U_.resetSolids();
     forAll(models_, i)
     {
         models_[i]->updateSolids(*this);
     }
+    solids_.update();
     // The liquid cells depend on the cut cells: rebuild the surface
     surfaceUpToDate_ = false;
 }
@@ -641,8 +649,9 @@ void Foam::picinSolver::correctParticleDensity()
 void Foam::picinSolver::reseedParticles()
 {
     startClock();
-    // Models that act on the advected particles (solids pushing them out,
-    // relaxation zones) first, then the particle count per cell
+    // Particles out of the solids, models that act on the advected
+    // particles (relaxation zones) next, then the particle count per cell
+    solids_.keepOut(particles_);
     forAll(models_, i)
     {
         models_[i]->endStep(*this);
@@ -676,6 +685,11 @@ void Foam::picinSolver::report() const
     if (nCl)
     {
         Info<< "  put back into the fluid region: " << nCl;
+    }
+    const label nOut = returnReduce(solids_.nMoved(), sumOp<label>());
+    if (nOut)
+    {
+        Info<< "  moved out of solids: " << nOut;
     }
     Info<< endl;
 }

@@ -15,7 +15,8 @@ Description
     named function:
 
       setDeltaT()          dt from maxCo and maxDeltaT (system/controlDict)
-      updateSolids()       models move solids / paddles (before the step)
+      updateSolids()       models move solids / paddles, the solids cut the
+                           grid (before the step)
       particleToGrid()     particle velocities onto the MAC faces, extrapolate
       reconstructSurface() particle volume fraction and level set
       applyForces()        gravity (constant/g), viscosity (nu)
@@ -53,6 +54,7 @@ Description
 
     constant/transportProperties: nu and rho, or the water subdictionary of
     an interFoam case (water { nu ...; rho ...; }). constant/g: gravity.
+    constant/solids (optional): fixed structures, see solidGeometry.H.
 
 SourceFiles
     picinSolver.C
@@ -64,6 +66,7 @@ SourceFiles
 
 #include "IOdictionary.H"
 #include "uniformGrid.H"
+#include "solidGeometry.H"
 #include "faceVelocity.H"
 #include "picinParticles.H"
 #include "freeSurface.H"
@@ -158,6 +161,9 @@ private:
 
         //- Particles
         picinParticles particles_;
+
+        //- Walls, fixed structures and moving solids
+        solidGeometry solids_;
 
         //- MAC velocity
         faceVelocity U_;
@@ -259,6 +265,8 @@ public:
             scalar nu() const { return nu_; }
             picinParticles& particles() { return particles_; }
             const picinParticles& particles() const { return particles_; }
+            solidGeometry& solids() { return solids_; }
+            const solidGeometry& solids() const { return solids_; }
             faceVelocity& U() { return U_; }
             const faceVelocity& U() const { return U_; }
             //- The surface of the last reconstruction

@@ -178,116 +178,6 @@ Foam::scalar Foam::functionObjects::pistonWaveMaker::maxSpeed() const
 }
 
 
-void Foam::functionObjects::pistonWaveMaker::cutGrid
-(
-    const scalar xp,
-    const scalar up
-)
-{
-    faceVelocity& U = picin_.U();
-    const uniformGrid& grid = picin_.grid();
-    const direction a = axis_;
-    const scalar o = grid.localOrigin()[a];
-    const scalar h = grid.spacing()[a];
-    const labelVector n(grid.n());
-
-    // Last face index along the axis lying behind (or on) the paddle
-    const label iBehind = label(floor((xp - o)/h));
-    if (iBehind < 0)
-    {
-        return;
-    }
-
-    for (direction d = 0; d < 3; ++d)
-    {
-        if (!grid.solved(d)) continue;
-
-        scalarField& A = U.open(d);
-        scalarField& us = U.uSolid(d);
-        const labelVector nf(grid.nFaces(d));
-
-        labelVector lo(Zero), hi(nf - labelVector::one);
-        if (d == a)
-        {
-            hi[a] = min(iBehind, nf[a] - 1);
-        }
-        else
-        {
-            hi[a] = min(iBehind, n[a] - 1);
-        }
-
-        labelVector c;
-        for (c.z() = lo.z(); c.z() <= hi.z(); ++c.z())
-        {
-            for (c.y() = lo.y(); c.y() <= hi.y(); ++c.y())
-            {
-                for (c.x() = lo.x(); c.x() <= hi.x(); ++c.x())
-                {
-                    const label idx = grid.faceIndex(d, c);
-                    if (d == a)
-                    {
-                        // Behind the paddle: closed, moving with it
-                        A[idx] = 0;
-                        us[idx] = up;
-                    }
-                    else
-                    {
-                        // Across the axis: open where the fluid is
-                        const scalar fluid =
-                            min(max((o + (c[a] + 1)*h - xp)/h, 0.0), 1.0);
-                        A[idx] = max(A[idx] - (1 - fluid), 0.0);
-                    }
-                }
-            }
-        }
-    }
-
-    // Fluid fraction of the cells behind and at the paddle
-    scalarField& cf = U.cellFraction();
-    labelVector c;
-    const label iMax = min(iBehind, n[a] - 1);
-    for (c.z() = 0; c.z() < n.z(); ++c.z())
-    {
-        for (c.y() = 0; c.y() < n.y(); ++c.y())
-        {
-            for (c.x() = 0; c.x() < n.x(); ++c.x())
-            {
-                if (c[a] > iMax) continue;
-                const label idx = grid.index(c);
-                const scalar fluid =
-                    min(max((o + (c[a] + 1)*h - xp)/h, 0.0), 1.0);
-                cf[idx] = max(cf[idx] - (1 - fluid), 0.0);
-            }
-        }
-    }
-}
-
-
-void Foam::functionObjects::pistonWaveMaker::clearBehind(const scalar xp)
-{
-    picinParticles& p = picin_.particles();
-    List<bool> behind(p.size(), false);
-    label n = 0;
-    forAll(p.x(), i)
-    {
-        if (p.x()[i][axis_] < xp)
-        {
-            behind[i] = true;
-            ++n;
-        }
-    }
-    if (n)
-    {
-        p.remove(behind);
-        p.sortByCell();
-        picin_.particlesMoved();
-    }
-    Info<< type() << " " << name() << ": removed "
-        << returnReduce(n, sumOp<label>())
-        << " particles behind the paddle at " << xp << endl;
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::functionObjects::pistonWaveMaker::pistonWaveMaker
@@ -321,7 +211,22 @@ Foam::functionObjects::pistonWaveMaker::pistonWaveMaker
 
     X_ = displacement(runTime.value());
     U_ = velocity(runTime.value());
-    clearBehind(paddlePosition());
+
+    // The paddle face at rest is the plane; its displacement the placement
+    solid_.reset
+    (
+        new solidShapes::plane(name, picin_.grid(), axis_, position_)
+    );
+    vector e(Zero);
+    e[axis_] = 1;
+    solid_->setPlacement(X_*e);
+    solidGeometry& solids = picin_.solids();
+    solids.attach(solid_());
+    const label nRemoved = solids.removeInside(picin_.particles(), &solid_());
+    if (nRemoved) picin_.particlesMoved();
+    Info<< type() << " " << name << ": removed "
+        << returnReduce(nRemoved, sumOp<label>())
+        << " particles behind the paddle at " << paddlePosition() << endl;
 
     attach(picin_);
 
@@ -339,6 +244,17 @@ Foam::functionObjects::pistonWaveMaker::pistonWaveMaker
     writeTabbed(file(), "U");
     writeTabbed(file(), "pushed");
     file() << endl;
+}
+
+
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
+
+Foam::functionObjects::pistonWaveMaker::~pistonWaveMaker()
+{
+    if (solver() && solid_)
+    {
+        solver()->solids().detach(solid_());
+    }
 }
 
 
@@ -504,36 +420,17 @@ void Foam::functionObjects::pistonWaveMaker::updateSolids(picinSolver&)
     const scalar Xnew = displacement(t);
     U_ = (Xnew - displacement(t - dt))/dt;
     X_ = Xnew;
-    cutGrid(paddlePosition(), U_);
+    vector e(Zero);
+    e[axis_] = 1;
+    solid_->setPlacement(X_*e);
+    picin_.solids().setVelocity(solid_(), U_*e);
 }
 
 
 void Foam::functionObjects::pistonWaveMaker::endStep(picinSolver&)
 {
-    picinParticles& p = picin_.particles();
-    const scalar h = picin_.grid().spacing()[axis_];
-    const scalar xMin = paddlePosition() + 1e-3*h;
-
-    nPushed_ = 0;
-    forAll(p.x(), i)
-    {
-        if (p.x()[i][axis_] < xMin)
-        {
-            // Mirrored at the face (at most a cell deep): the particles
-            // the paddle overtook keep their spacing. Put on the face
-            // itself, they would pile up there in a sheet that grows with
-            // every stroke.
-            point x(p.x()[i]);
-            x[axis_] = xMin + min(xMin - x[axis_], h);
-            p.moveTo(i, x);
-            p.u()[i][axis_] = max(p.u()[i][axis_], U_);
-            ++nPushed_;
-        }
-    }
-    if (nPushed_)
-    {
-        picin_.particlesMoved();
-    }
+    // The solids moved the particles the paddle overtook in this step
+    nPushed_ = picin_.solids().nMoved(solid_());
 }
 
 

@@ -14,16 +14,17 @@ Group
 
 Description
     A piston wave paddle moving as a solid inside the fixed grid (Chen et
-    al. 2016, section 3.1). The paddle is the plane normal to axis at
-        x_p(t) = position + X(t),
-    with solid (no fluid) on its low side. Faces normal to the axis behind
-    the plane are closed and carry the paddle velocity; faces across the
-    axis in the cell the plane cuts are open in proportion to the fluid
-    part (cut cells, Batty et al. 2007), so the projection pushes the fluid
-    with the paddle. Particles never cross it: the few that the
-    interpolated velocity near the face lets the paddle overtake in a step
-    are mirrored at the face (at most a cell deep), which keeps their
-    spacing; put on the face, they would pile up there stroke by stroke.
+    al. 2016, section 3.1). The paddle is a moving solid of the solver's
+    solidGeometry: the half-space (solidShapes::plane) on the low side of
+    the plane normal to axis at
+        x_p(t) = position + X(t).
+    Faces normal to the axis behind the plane are closed and carry the
+    paddle velocity; faces across the axis in the cell the plane cuts are
+    open in proportion to the fluid part (cut cells, Batty et al. 2007), so
+    the projection pushes the fluid with the paddle. The solidGeometry keeps
+    the particles out of it: the few that the interpolated velocity near the
+    face lets the paddle overtake in a step are mirrored at the face (at
+    most a cell deep), which keeps their spacing.
 
     Displacement (first-order wavemaker theory, seed eqs. 6-7):
         X(t) = (H/(2C)) sin(w t),   C = 4 sinh^2(kh)/(2kh + sinh 2kh),
@@ -74,6 +75,7 @@ SourceFiles
 #include "picinModel.H"
 #include "Function1.H"
 #include "Enum.H"
+#include "plane.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -106,6 +108,9 @@ private:
     // Private Data
 
         picinSolver& picin_;
+
+        //- The paddle as a solid
+        autoPtr<solidShapes::plane> solid_;
 
         //- Paddle normal
         direction axis_;
@@ -155,12 +160,6 @@ private:
         //- Largest paddle speed (for the time step)
         scalar maxSpeed() const;
 
-        //- Close the faces behind x_p, cut the cells it crosses
-        void cutGrid(const scalar xp, const scalar up);
-
-        //- Remove the particles behind x_p (start)
-        void clearBehind(const scalar xp);
-
         pistonWaveMaker(const pistonWaveMaker&) = delete;
         void operator=(const pistonWaveMaker&) = delete;
 
@@ -181,8 +180,8 @@ public:
         );
 
 
-    //- Destructor
-    virtual ~pistonWaveMaker() = default;
+    //- Destructor: detaches the paddle from the solids
+    virtual ~pistonWaveMaker();
 
 
     // Member Functions

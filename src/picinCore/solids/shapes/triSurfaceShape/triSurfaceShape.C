@@ -1,0 +1,324 @@
+/*---------------------------------------------------------------------------*\
+  picinFoam: full-particle PIC/FLIP for coastal engineering on OpenFOAM
+  Copyright (C) 2026 picinFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of picinFoam, distributed under the terms of the GNU
+    General Public License, version 3 or (at your option) any later version.
+\*---------------------------------------------------------------------------*/
+
+#include "triSurfaceShape.H"
+#include "Time.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace solidShapes
+{
+    defineTypeNameAndDebug(triSurfaceShape, 0);
+    addToRunTimeSelectionTable(solidShape, triSurfaceShape, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::solidShapes::triSurfaceShape::checkClosed
+(
+    const triSurface& surf,
+    const dictionary& dict
+) const
+{
+    const labelListList& ef = surf.edgeFaces();
+    label nOpen = 0, first = -1;
+    forAll(ef, edgei)
+    {
+        if (ef[edgei].size() != 2)
+        {
+            if (first < 0) first = edgei;
+            ++nOpen;
+        }
+    }
+    if (nOpen)
+    {
+        const edge& e = surf.edges()[first];
+        FatalIOErrorInFunction(dict)
+            << "solid " << name_ << ": the surface " << dict.get<fileName>("file")
+            << " is not closed: " << nOpen << " of its " << ef.size()
+            << " edges do not have exactly two triangles, the first from "
+            << surf.localPoints()[e.start()] << " to "
+            << surf.localPoints()[e.end()] << nl
+            << "    A solid needs a closed surface (in gmsh: mesh every"
+            << " surface of the volume, e.g. an extruded section with its"
+            << " front and back)" << exit(FatalIOError);
+    }
+}
+
+
+Foam::List<Foam::List<Foam::vector2D>>
+Foam::solidShapes::triSurfaceShape::slice
+(
+    const triSurface& surf,
+    const scalar z0,
+    const dictionary& dict
+) const
+{
+    const pointField& pts = surf.localPoints();
+    const List<labelledTri>& faces = surf.localFaces();
+    const edgeList& edges = surf.edges();
+    const labelListList& fe = surf.faceEdges();
+    const vectorField& nf = surf.faceNormals();
+    const label e = axis_;
+
+    // The side of each point (a point on the plane counts as below, so
+    // every crossing edge has one end strictly above)
+    List<bool> above(pts.size());
+    forAll(pts, i) above[i] = pts[i][e] > z0;
+
+    // The crossing point of each edge, once, so that the two triangles of
+    // an edge give the same point
+    List<vector2D> xp(edges.size());
+    List<bool> crosses(edges.size(), false);
+    forAll(edges, edgei)
+    {
+        const edge& ed = edges[edgei];
+        if (above[ed.start()] == above[ed.end()]) continue;
+        const point& p = pts[ed.start()];
+        const point& q = pts[ed.end()];
+        const scalar t = (z0 - p[e])/(q[e] - p[e]);
+        xp[edgei] = project(p + t*(q - p));
+        crosses[edgei] = true;
+    }
+
+    // Each cut triangle gives a segment between its two crossing edges,
+    // oriented so that the solid (against the normal) lies on its left
+    labelList next(edges.size(), -1);
+    forAll(faces, facei)
+    {
+        label e1 = -1, e2 = -1;
+        for (const label edgei : fe[facei])
+        {
+            if (!crosses[edgei]) continue;
+            if (e1 < 0) e1 = edgei;
+            else e2 = edgei;
+        }
+        if (e1 < 0 || e2 < 0) continue;
+        const vector2D n2(project(nf[facei]));
+        const vector2D t(-n2.y(), n2.x());
+        if (((xp[e2] - xp[e1]) & t) < 0) std::swap(e1, e2);
+        next[e1] = e2;
+    }
+
+    // Chain the segments into loops
+    DynamicList<List<vector2D>> loops;
+    List<bool> used(edges.size(), false);
+    forAll(next, start)
+    {
+        if (!crosses[start] || used[start]) continue;
+        DynamicList<vector2D> loop;
+        label edgei = start;
+        while (edgei >= 0 && !used[edgei])
+        {
+            used[edgei] = true;
+            loop.append(xp[edgei]);
+            edgei = next[edgei];
+        }
+        if (edgei != start)
+        {
+            FatalIOErrorInFunction(dict)
+                << "solid " << name_ << ": the section of the surface by the"
+                << " mesh's mid-plane is not a closed outline near ("
+                << loop.last().x() << " " << loop.last().y() << ")" << nl
+                << "    Check that the surface is closed and consistently"
+                << " oriented" << exit(FatalIOError);
+        }
+        if (loop.size() >= 3) loops.append(loop);
+    }
+    return List<List<vector2D>>(std::move(loops));
+}
+
+
+Foam::scalar Foam::solidShapes::triSurfaceShape::sampledFraction
+(
+    const boundBox& bb,
+    const label d
+) const
+{
+    const label r = resolution_;
+    labelVector n(r, r, r);
+    if (d >= 0) n[d] = 1;
+    for (direction k = 0; k < 3; ++k)
+    {
+        if (!grid_.solved(k)) n[k] = 1;
+    }
+    pointField samples(n.x()*n.y()*n.z());
+    const vector span(bb.span());
+    label s = 0;
+    for (label k = 0; k < n.z(); ++k)
+    {
+        for (label j = 0; j < n.y(); ++j)
+        {
+            for (label i = 0; i < n.x(); ++i)
+            {
+                const vector f((i + 0.5)/n.x(), (j + 0.5)/n.y(), (k + 0.5)/n.z());
+                samples[s++] = bb.min() + cmptMultiply(f, span);
+            }
+        }
+    }
+    const boolList in(search_->calcInside(samples));
+    label nIn = 0;
+    for (const bool b : in) if (b) ++nIn;
+    return scalar(nIn)/samples.size();
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::solidShapes::triSurfaceShape::triSurfaceShape
+(
+    const word& name,
+    const dictionary& dict,
+    const uniformGrid& grid
+)
+:
+    planarSolid(name, grid),
+    resolution_(dict.getOrDefault<label>("resolution", 8))
+{
+    fileName file(dict.get<fileName>("file"));
+    file.expand();
+    if (!file.isAbsolute())
+    {
+        file = grid_.mesh().time().constant()/"triSurface"/file;
+    }
+    if (!isFile(file))
+    {
+        FatalIOErrorInFunction(dict)
+            << "solid " << name << ": file " << dict.get<fileName>("file")
+            << " not found (looked for " << file << ")" << nl
+            << "    Put the surface in constant/triSurface, or give an"
+            << " absolute path" << exit(FatalIOError);
+    }
+    if (resolution_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "solid " << name << ": resolution " << resolution_
+            << " must be at least 1" << exit(FatalIOError);
+    }
+
+    autoPtr<triSurface> surf(new triSurface(file));
+    if (surf->empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "solid " << name << ": the surface " << file
+            << " has no triangles" << exit(FatalIOError);
+    }
+    checkClosed(surf(), dict);
+    bb_ = boundBox(surf->localPoints());
+
+    if (grid_.nDim() == 2)
+    {
+        setAxis(grid_.emptyDir());
+        const scalar z0 =
+            grid_.localOrigin()[axis_] + 0.5*grid_.spacing()[axis_];
+        const List<List<vector2D>> loops(slice(surf(), z0, dict));
+        if (loops.empty())
+        {
+            FatalIOErrorInFunction(dict)
+                << "solid " << name << ": the surface " << file
+                << " does not reach the mid-plane " << vector::componentNames[axis_]
+                << " = " << z0 << " of this 2D mesh (its bounds " << bb_
+                << ")" << nl << "    Extrude the section across the mesh's"
+                << " thickness" << exit(FatalIOError);
+        }
+        region_ = planarRegion(loops);
+        checkRegion(dict);
+        Info<< "solid " << name << ": section of " << file.name() << " has "
+            << loops.size() << " outline(s), area " << region_.area() << endl;
+    }
+    else
+    {
+        surface_ = std::move(surf);
+        search_.reset(new triSurfaceSearch(surface_()));
+    }
+}
+
+
+// * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
+
+Foam::boundBox Foam::solidShapes::triSurfaceShape::localBounds() const
+{
+    return grid_.nDim() == 2 ? planarSolid::localBounds() : bb_;
+}
+
+
+Foam::scalar Foam::solidShapes::triSurfaceShape::localSolidFraction
+(
+    const boundBox& cell
+) const
+{
+    if (grid_.nDim() == 2)
+    {
+        return planarSolid::localSolidFraction(cell);
+    }
+    if (!cell.overlaps(bb_)) return 0;
+    const point c(cell.centre());
+    const pointIndexHit hit(search_->nearest(c, 0.5*cell.span()));
+    if (!hit.hit())
+    {
+        // The surface is farther than the cell's half span: wholly in or out
+        return search_->calcInside(pointField(1, c))[0] ? 1 : 0;
+    }
+    return sampledFraction(cell, -1);
+}
+
+
+Foam::scalar Foam::solidShapes::triSurfaceShape::localFaceSolidFraction
+(
+    const direction d,
+    const boundBox& face
+) const
+{
+    if (grid_.nDim() == 2)
+    {
+        return planarSolid::localFaceSolidFraction(d, face);
+    }
+    if (!face.overlaps(bb_)) return 0;
+    const point c(face.centre());
+    const pointIndexHit hit(search_->nearest(c, 0.5*face.span()));
+    if (!hit.hit())
+    {
+        return search_->calcInside(pointField(1, c))[0] ? 1 : 0;
+    }
+    return sampledFraction(face, d);
+}
+
+
+Foam::scalar Foam::solidShapes::triSurfaceShape::localDistance
+(
+    const point& p,
+    vector& n
+) const
+{
+    if (grid_.nDim() == 2)
+    {
+        return planarSolid::localDistance(p, n);
+    }
+    const pointIndexHit hit(search_->nearest(p, vector::one*bb_.mag()));
+    const bool in = search_->calcInside(pointField(1, p))[0];
+    const vector d(p - hit.hitPoint());
+    const scalar dist = mag(d);
+    if (dist > VSMALL)
+    {
+        n = (in ? -1.0 : 1.0)*d/dist;
+    }
+    else
+    {
+        n = surface_->faceNormals()[hit.index()];
+    }
+    return in ? -dist : dist;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,144 @@
+/*---------------------------------------------------------------------------*\
+  picinFoam: full-particle PIC/FLIP for coastal engineering on OpenFOAM
+  Copyright (C) 2026 picinFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of picinFoam, distributed under the terms of the GNU
+    General Public License, version 3 or (at your option) any later version.
+
+Class
+    Foam::solidShapes::triSurfaceShape
+
+Description
+    A solid bounded by a closed triangulated surface (STL, OBJ, or any
+    format OpenFOAM's triSurface reads), for instance written by gmsh from
+    a .geo file: `gmsh -2 bar.geo -o constant/triSurface/bar.stl`.
+
+    In 2D the surface is cut by the mid-plane of the mesh slab; the section
+    is a planarRegion and the fractions are exact, the same as those of a
+    polygon with the section's corners. In 3D the fractions are sampled on
+    resolution^3 points per cut cell (resolution^2 per cut face), through
+    OpenFOAM's triSurfaceSearch; cells and faces farther from the surface
+    than their half diagonal are wholly in or out. The error of a sampled
+    fraction is of order 1/resolution of the cut cell's, and falls with
+    resolution.
+
+    The surface must be closed: every edge shared by two triangles.
+
+Usage
+    \table
+        Property   | Description                          | Required | Default
+        type       | triSurface                           | yes      |
+        file       | surface file, in constant/triSurface unless absolute | yes |
+        resolution | samples per direction per cut cell (3D) | no    | 8
+    \endtable
+
+    \verbatim
+    bar { type triSurface; file "bar.stl"; }
+    \endverbatim
+
+SourceFiles
+    triSurfaceShape.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef solidShapes_triSurfaceShape_H
+#define solidShapes_triSurfaceShape_H
+
+#include "planarSolid.H"
+#include "triSurface.H"
+#include "triSurfaceSearch.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace solidShapes
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class triSurfaceShape Declaration
+\*---------------------------------------------------------------------------*/
+
+class triSurfaceShape
+:
+    public planarSolid
+{
+    // Private Data
+
+        //- The surface (kept in 3D)
+        autoPtr<triSurface> surface_;
+
+        //- Search structure (3D)
+        autoPtr<triSurfaceSearch> search_;
+
+        //- Bounds of the surface
+        boundBox bb_;
+
+        //- Samples per direction per cut cell (3D)
+        label resolution_;
+
+
+    // Private Member Functions
+
+        //- FatalIOError naming dict unless every edge has two triangles
+        void checkClosed(const triSurface& surf, const dictionary& dict) const;
+
+        //- The loops of the surface's section by the plane x_e = z0
+        List<List<vector2D>> slice
+        (
+            const triSurface& surf,
+            const scalar z0,
+            const dictionary& dict
+        ) const;
+
+        //- Fraction of the samples of box bb (degenerate in d, or not if
+        //  d < 0) inside the surface
+        scalar sampledFraction(const boundBox& bb, const label d) const;
+
+
+protected:
+
+    // Protected Member Functions
+
+        virtual boundBox localBounds() const;
+        virtual scalar localSolidFraction(const boundBox& cell) const;
+        virtual scalar localFaceSolidFraction
+        (
+            const direction d,
+            const boundBox& face
+        ) const;
+        virtual scalar localDistance(const point& p, vector& n) const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("triSurface");
+
+
+    // Constructors
+
+        triSurfaceShape
+        (
+            const word& name,
+            const dictionary& dict,
+            const uniformGrid& grid
+        );
+
+
+    //- Destructor
+    virtual ~triSurfaceShape() = default;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace solidShapes
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,494 @@
+/*---------------------------------------------------------------------------*\
+  picinFoam: full-particle PIC/FLIP for coastal engineering on OpenFOAM
+  Copyright (C) 2026 picinFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of picinFoam, distributed under the terms of the GNU
+    General Public License, version 3 or (at your option) any later version.
+\*---------------------------------------------------------------------------*/
+
+#include "solidGeometry.H"
+#include "picinParticles.H"
+#include "IOdictionary.H"
+#include "Time.H"
+
+// * * * * * * * * * * * * * * * Local Constants * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+//- A particle closer to a solid than this fraction of a cell counts as on
+//  it and is moved out: the interpolated velocity lets the particles creep
+//  onto a face, and one exactly on it would deposit into the solid
+static const scalar solidGapFraction = 1e-3;
+
+//- At most this many moves per particle and step (two solids meeting)
+static const label maxKeepOutMoves = 2;
+
+} // End namespace Foam
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::solidGeometry::calcWalls()
+{
+    const fvMesh& mesh = grid_.mesh();
+    const label nInternal = mesh.nInternalFaces();
+
+    for (direction d = 0; d < 3; ++d)
+    {
+        const label n = grid_.solved(d) ? grid_.nFaceIndex(d) : 0;
+        open_[d].setSize(n, 0);
+        uSolid_[d].setSize(n, 0);
+        if (!grid_.solved(d)) continue;
+
+        // Internal faces are open; boundary faces are walls, except
+        // coupled (processor) faces which are open
+        const labelList& fl = grid_.faceLabels(d);
+        scalarField& A = open_[d];
+        forAll(fl, idx)
+        {
+            const label facei = fl[idx];
+            if (facei < 0)
+            {
+                A[idx] = 0;
+            }
+            else if (facei < nInternal)
+            {
+                A[idx] = 1;
+            }
+            else
+            {
+                const label patchi = mesh.boundaryMesh().whichPatch(facei);
+                A[idx] = mesh.boundaryMesh()[patchi].coupled() ? 1 : 0;
+            }
+        }
+    }
+
+    cellFraction_.setSize(grid_.nIndex());
+    forAll(cellFraction_, c)
+    {
+        cellFraction_[c] = grid_.cellLabel(c) >= 0 ? 1 : 0;
+    }
+}
+
+
+void Foam::solidGeometry::readFixed()
+{
+    const fvMesh& mesh = grid_.mesh();
+    IOobject io
+    (
+        "solids",
+        mesh.time().constant(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    if (!io.typeHeaderOk<IOdictionary>(true))
+    {
+        return;
+    }
+    const IOdictionary dict(io);
+
+    const point gLo(grid_.origin());
+    const point gHi(gLo + cmptMultiply(vector(grid_.globalN()), grid_.spacing()));
+
+    for (const entry& e : dict)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(dict)
+                << "entry " << e.keyword() << ": each solid is a dictionary"
+                << " with its type, e.g. " << e.keyword()
+                << " { type polygon; points (...); }" << exit(FatalIOError);
+        }
+        const dictionary& sd = e.dict();
+        fixed_.append(solidShape::New(e.keyword(), sd, grid_));
+        const solidShape& s = fixed_.last();
+
+        const boundBox bb(s.bounds());
+        bool outside = false;
+        for (direction d = 0; d < 3; ++d)
+        {
+            if (!grid_.solved(d)) continue;
+            if (bb.max()[d] <= gLo[d] || bb.min()[d] >= gHi[d]) outside = true;
+        }
+        if (outside)
+        {
+            FatalIOErrorInFunction(sd)
+                << "solid " << s.name() << " (bounds " << bb.min() << " "
+                << bb.max() << ") lies outside the mesh (" << gLo << " "
+                << gHi << ")" << exit(FatalIOError);
+        }
+        cut(s, Zero);
+    }
+
+    // Report the volume each solid takes, for the user to check
+    scalar solidVolume = 0;
+    label nCut = 0;
+    forAll(cellFraction_, c)
+    {
+        if (grid_.cellLabel(c) < 0) continue;
+        solidVolume += 1 - cellFraction_[c];
+        if (cellFraction_[c] > 0 && cellFraction_[c] < 1) ++nCut;
+    }
+    Info<< "Solids: " << fixed_.size() << " fixed in " << io.objectPath()
+        << ", solid volume " << returnReduce(solidVolume, sumOp<scalar>())
+          *grid_.cellVolume()
+        << ", cut cells " << returnReduce(nCut, sumOp<label>()) << endl;
+}
+
+
+bool Foam::solidGeometry::cellRange
+(
+    const boundBox& bb,
+    labelVector& lo,
+    labelVector& hi
+) const
+{
+    const point o(grid_.localOrigin());
+    const vector& rh = grid_.rSpacing();
+    const labelVector& n = grid_.n();
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (!grid_.solved(d))
+        {
+            lo[d] = 0;
+            hi[d] = n[d] - 1;
+            continue;
+        }
+        // In scalars first: a half-space reaches to GREAT
+        const scalar a = min(max((bb.min()[d] - o[d])*rh[d], scalar(-1)), scalar(n[d]));
+        const scalar b = min(max((bb.max()[d] - o[d])*rh[d], scalar(-1)), scalar(n[d]));
+        if (b < 0 || a > n[d]) return false;
+        lo[d] = max(label(floor(a)), label(0));
+        hi[d] = min(label(floor(b)), n[d] - 1);
+        if (hi[d] < lo[d]) return false;
+    }
+    return true;
+}
+
+
+Foam::boundBox Foam::solidGeometry::cellBox(const labelVector& c) const
+{
+    const point o(grid_.localOrigin());
+    const vector& h = grid_.spacing();
+    const point lo(o + cmptMultiply(vector(c), h));
+    return boundBox(lo, lo + h);
+}
+
+
+Foam::boundBox Foam::solidGeometry::faceBox
+(
+    const direction d,
+    const labelVector& c
+) const
+{
+    const point o(grid_.localOrigin());
+    const vector& h = grid_.spacing();
+    const point lo(o + cmptMultiply(vector(c), h));
+    point hi(lo + h);
+    hi[d] = lo[d];
+    return boundBox(lo, hi);
+}
+
+
+void Foam::solidGeometry::cut(const solidShape& s, const vector& U)
+{
+    labelVector lo, hi;
+    if (!cellRange(s.bounds(), lo, hi))
+    {
+        return;
+    }
+
+    labelVector c;
+    for (c.z() = lo.z(); c.z() <= hi.z(); ++c.z())
+    {
+        for (c.y() = lo.y(); c.y() <= hi.y(); ++c.y())
+        {
+            for (c.x() = lo.x(); c.x() <= hi.x(); ++c.x())
+            {
+                const label idx = grid_.index(c);
+                if (grid_.cellLabel(idx) < 0 || cellFraction_[idx] <= 0)
+                {
+                    continue;
+                }
+                const scalar f = s.solidFraction(cellBox(c));
+                if (f > 0)
+                {
+                    cellFraction_[idx] = max(cellFraction_[idx] - f, scalar(0));
+                }
+            }
+        }
+    }
+
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (!grid_.solved(d)) continue;
+        scalarField& A = open_[d];
+        scalarField& us = uSolid_[d];
+        labelVector hiF(hi);
+        hiF[d] += 1;
+        for (c.z() = lo.z(); c.z() <= hiF.z(); ++c.z())
+        {
+            for (c.y() = lo.y(); c.y() <= hiF.y(); ++c.y())
+            {
+                for (c.x() = lo.x(); c.x() <= hiF.x(); ++c.x())
+                {
+                    const label idx = grid_.faceIndex(d, c);
+                    if (A[idx] <= 0) continue;
+                    const scalar fs = s.faceSolidFraction(d, faceBox(d, c));
+                    if (fs > 0)
+                    {
+                        A[idx] = max(A[idx] - fs, scalar(0));
+                        us[idx] = U[d];
+                    }
+                }
+            }
+        }
+    }
+
+    closeSolidCells(lo, hi);
+}
+
+
+void Foam::solidGeometry::closeSolidCells
+(
+    const labelVector& lo,
+    const labelVector& hi
+)
+{
+    // A face of a wholly solid cell is closed, whatever its own fraction
+    // says (a sampled surface may leave a sliver open): no water may flow
+    // into a cell that has no room for it
+    labelVector c;
+    for (c.z() = lo.z(); c.z() <= hi.z(); ++c.z())
+    {
+        for (c.y() = lo.y(); c.y() <= hi.y(); ++c.y())
+        {
+            for (c.x() = lo.x(); c.x() <= hi.x(); ++c.x())
+            {
+                const label idx = grid_.index(c);
+                if (grid_.cellLabel(idx) < 0 || cellFraction_[idx] > 0)
+                {
+                    continue;
+                }
+                for (direction d = 0; d < 3; ++d)
+                {
+                    if (!grid_.solved(d)) continue;
+                    labelVector cHi(c);
+                    cHi[d] += 1;
+                    open_[d][grid_.faceIndex(d, c)] = 0;
+                    open_[d][grid_.faceIndex(d, cHi)] = 0;
+                }
+            }
+        }
+    }
+}
+
+
+Foam::label Foam::solidGeometry::nearestSolid
+(
+    const point& p,
+    const scalar gap,
+    scalar& dist,
+    vector& n,
+    vector& U
+) const
+{
+    label found = -1;
+    dist = gap;
+    auto test = [&](const solidShape& s, const vector& Us, const label id)
+    {
+        const boundBox bb(s.bounds());
+        for (direction d = 0; d < 3; ++d)
+        {
+            if (!grid_.solved(d)) continue;
+            if (p[d] < bb.min()[d] - gap || p[d] > bb.max()[d] + gap) return;
+        }
+        vector ns;
+        const scalar ds = s.distance(p, ns);
+        if (ds < dist)
+        {
+            dist = ds;
+            n = ns;
+            U = Us;
+            found = id;
+        }
+    };
+    forAll(fixed_, i) test(fixed_[i], Zero, i);
+    forAll(moving_, i) test(*moving_[i], movingU_[i], fixed_.size() + i);
+    return found;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::solidGeometry::solidGeometry(const uniformGrid& grid)
+:
+    grid_(grid),
+    nMoved_(0)
+{
+    calcWalls();
+    readFixed();
+    openStatic_ = open_;
+    cellFractionStatic_ = cellFraction_;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::solidGeometry::attach(const solidShape& s)
+{
+    moving_.append(&s);
+    movingU_.append(Zero);
+    movingCount_.append(0);
+}
+
+
+void Foam::solidGeometry::detach(const solidShape& s)
+{
+    forAll(moving_, i)
+    {
+        if (moving_[i] == &s)
+        {
+            moving_.remove(i);
+            movingU_.remove(i);
+            movingCount_.remove(i);
+            return;
+        }
+    }
+}
+
+
+void Foam::solidGeometry::setVelocity(const solidShape& s, const vector& U)
+{
+    forAll(moving_, i)
+    {
+        if (moving_[i] == &s) movingU_[i] = U;
+    }
+}
+
+
+Foam::label Foam::solidGeometry::nMoved(const solidShape& s) const
+{
+    forAll(moving_, i)
+    {
+        if (moving_[i] == &s) return movingCount_[i];
+    }
+    return 0;
+}
+
+
+void Foam::solidGeometry::update()
+{
+    if (moving_.empty())
+    {
+        return;
+    }
+    for (direction d = 0; d < 3; ++d)
+    {
+        open_[d] = openStatic_[d];
+        uSolid_[d] = 0;
+    }
+    cellFraction_ = cellFractionStatic_;
+    forAll(moving_, i)
+    {
+        cut(*moving_[i], movingU_[i]);
+    }
+}
+
+
+Foam::label Foam::solidGeometry::removeInside
+(
+    picinParticles& particles,
+    const solidShape* only
+) const
+{
+    if (!any())
+    {
+        return 0;
+    }
+    const DynamicList<point>& x = particles.x();
+    List<bool> inside(x.size(), false);
+    label n = 0;
+    forAll(x, i)
+    {
+        scalar dist;
+        vector nrm, U;
+        if (only)
+        {
+            inside[i] = only->distance(x[i], nrm) < 0;
+        }
+        else
+        {
+            inside[i] = nearestSolid(x[i], 0, dist, nrm, U) >= 0 && dist < 0;
+        }
+        if (inside[i]) ++n;
+    }
+    if (n)
+    {
+        particles.remove(inside);
+        particles.sortByCell();
+    }
+    return n;
+}
+
+
+Foam::label Foam::solidGeometry::keepOut(picinParticles& particles)
+{
+    nMoved_ = 0;
+    movingCount_ = 0;
+    if (!any())
+    {
+        return 0;
+    }
+
+    scalar hMin = GREAT;
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (grid_.solved(d)) hMin = min(hMin, grid_.spacing()[d]);
+    }
+    const scalar gap = solidGapFraction*hMin;
+
+    DynamicList<point>& x = particles.x();
+    DynamicList<vector>& u = particles.u();
+    const DynamicList<label>& cell = particles.cell();
+    forAll(x, i)
+    {
+        // Only a particle in a cut or solid cell can be in a solid
+        if (cellFraction_[cell[i]] >= 1) continue;
+
+        bool moved = false;
+        for (label k = 0; k < maxKeepOutMoves; ++k)
+        {
+            scalar dist;
+            vector n, Us;
+            const label id = nearestSolid(x[i], gap, dist, n, Us);
+            if (id < 0) break;
+            if (!moved && id >= fixed_.size())
+            {
+                ++movingCount_[id - fixed_.size()];
+            }
+
+            // Mirrored at the surface, at most a cell deep: particles a
+            // moving solid overtakes keep their spacing (put on the
+            // surface, they piled up at a paddle in a sheet that grew with
+            // every stroke)
+            const scalar depth = gap - dist;
+            particles.moveTo(i, x[i] + (depth + min(depth, hMin))*n);
+
+            // No velocity into the solid relative to the solid's
+            const scalar un = u[i] & n;
+            const scalar Un = Us & n;
+            if (un < Un) u[i] += (Un - un)*n;
+            moved = true;
+        }
+        if (moved) ++nMoved_;
+    }
+    return nMoved_;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,222 @@
+/*---------------------------------------------------------------------------*\
+  picinFoam: full-particle PIC/FLIP for coastal engineering on OpenFOAM
+  Copyright (C) 2026 picinFoam developers
+-------------------------------------------------------------------------------
+License
+    This file is part of picinFoam, distributed under the terms of the GNU
+    General Public License, version 3 or (at your option) any later version.
+
+Class
+    Foam::solidGeometry
+
+Description
+    The one owner of the solids in the grid: the mesh's own walls, the fixed
+    structures of constant/solids, and the moving solids that models attach
+    (a paddle, later the rigid bodies). It holds
+
+      - open(d):        the open fraction A_f of each face (Batty, Bertails
+                        & Bridson 2007): 0 on walls, 1 - the solid fraction
+                        on cut faces,
+      - uSolid(d):      the solid's normal velocity on (partly) closed faces,
+      - cellFraction(): the fluid volume fraction of each cell,
+
+    and it is the one place that keeps the particles out of the solids:
+    removeInside() after seeding and when a moving solid is attached,
+    keepOut() at the end of every step (a particle found inside or on a
+    solid is mirrored out along the solid's normal, at most a cell deep,
+    and loses its velocity into the solid relative to the solid's; the log
+    counts them).
+
+    The fixed geometry is cut once; the moving solids cut into a copy of it
+    every step, over their bounding box only. A face between a cell and a
+    wholly solid cell is closed. A case without solids in constant/solids
+    and without moving solids pays nothing beyond the walls' fractions.
+
+    constant/solids (optional): one dictionary per solid, each a
+    solidShape (see solidShape.H for the types and their entries):
+    \verbatim
+        bar   { type polygon; points ((6 0 0) (12 0 0.3) (14 0 0.3) (17 0 0)); }
+        dike  { type triSurface; file "dike.stl"; }
+        block { type box; min (1 0 0); max (1.2 0.3 1); }
+    \endverbatim
+
+SourceFiles
+    solidGeometry.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef solidGeometry_H
+#define solidGeometry_H
+
+#include "solidShape.H"
+#include "PtrList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class picinParticles;
+
+/*---------------------------------------------------------------------------*\
+                        Class solidGeometry Declaration
+\*---------------------------------------------------------------------------*/
+
+class solidGeometry
+{
+    // Private Data
+
+        const uniformGrid& grid_;
+
+        //- Fixed solids of constant/solids
+        PtrList<solidShape> fixed_;
+
+        //- Moving solids (owned by the models that attach them) and their
+        //  translation velocities
+        DynamicList<const solidShape*> moving_;
+        DynamicList<vector> movingU_;
+
+        //- Particles each moving solid moved out in the last keepOut
+        DynamicList<label> movingCount_;
+
+        //- Open fractions, solid velocities and cell fractions now
+        FixedList<scalarField, 3> open_;
+        FixedList<scalarField, 3> uSolid_;
+        scalarField cellFraction_;
+
+        //- The same for the fixed geometry
+        FixedList<scalarField, 3> openStatic_;
+        scalarField cellFractionStatic_;
+
+        //- Particles moved out of solids in the last keepOut
+        label nMoved_;
+
+
+    // Private Member Functions
+
+        //- The walls of the mesh: 1 on internal and coupled faces, else 0
+        void calcWalls();
+
+        //- Read constant/solids and cut the fixed solids
+        void readFixed();
+
+        //- The structured cells whose boxes overlap bb: [lo, hi] (false if
+        //  none)
+        bool cellRange(const boundBox& bb, labelVector& lo, labelVector& hi)
+        const;
+
+        //- Box of cell c, and of face c of direction d
+        boundBox cellBox(const labelVector& c) const;
+        boundBox faceBox(const direction d, const labelVector& c) const;
+
+        //- Cut one solid with velocity U into the current fractions
+        void cut(const solidShape& s, const vector& U);
+
+        //- Close the faces of wholly solid cells in [lo, hi]
+        void closeSolidCells(const labelVector& lo, const labelVector& hi);
+
+        //- The solid that p is deepest inside or within gap of: its index
+        //  (fixed solids first, then the moving ones; -1 if none), signed
+        //  distance, normal and velocity
+        label nearestSolid
+        (
+            const point& p,
+            const scalar gap,
+            scalar& dist,
+            vector& n,
+            vector& U
+        ) const;
+
+
+public:
+
+    // Constructors
+
+        //- Walls of the grid's mesh and the fixed solids of
+        //  constant/solids
+        explicit solidGeometry(const uniformGrid& grid);
+
+        solidGeometry(const solidGeometry&) = delete;
+        void operator=(const solidGeometry&) = delete;
+
+
+    // Member Functions
+
+        const uniformGrid& grid() const { return grid_; }
+
+        //- Open fraction of the faces of direction d
+        const scalarField& open(const direction d) const { return open_[d]; }
+
+        //- Solid normal velocity on the faces of direction d
+        const scalarField& uSolid(const direction d) const
+        {
+            return uSolid_[d];
+        }
+
+        //- Fluid volume fraction per structured cell (0: no cell or solid)
+        const scalarField& cellFraction() const { return cellFraction_; }
+
+        //- Open fractions of the fixed geometry
+        const scalarField& openStatic(const direction d) const
+        {
+            return openStatic_[d];
+        }
+
+        //- The fixed solids
+        const PtrList<solidShape>& fixed() const { return fixed_; }
+
+        //- Are there solids other than the mesh walls?
+        bool any() const { return fixed_.size() || moving_.size(); }
+
+        //- Are there moving solids?
+        bool anyMoving() const { return moving_.size(); }
+
+
+        // Moving solids
+
+            //- Attach a moving solid (the caller keeps it alive and
+            //  detaches it before it goes)
+            void attach(const solidShape& s);
+
+            //- Detach it
+            void detach(const solidShape& s);
+
+            //- Translation velocity of an attached solid this step
+            void setVelocity(const solidShape& s, const vector& U);
+
+            //- The fixed geometry, then every moving solid in its current
+            //  placement cut into it
+            void update();
+
+
+        // Particles
+
+            //- Remove the particles inside the solids (after seeding); only
+            //  solid s if given. Returns the number removed
+            label removeInside
+            (
+                picinParticles& particles,
+                const solidShape* s = nullptr
+            ) const;
+
+            //- Move the particles inside or on a solid out of it; returns
+            //  the number moved
+            label keepOut(picinParticles& particles);
+
+            //- Particles moved by the last keepOut
+            label nMoved() const { return nMoved_; }
+
+            //- Of those, the particles moving solid s moved
+            label nMoved(const solidShape& s) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -10,6 +10,19 @@ License
 #include "freeSurface.H"
 #include "picinParticles.H"
 #include "faceVelocity.H"
+#include "solidGeometry.H"
+
+// * * * * * * * * * * * * * * * Local Constants * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+//- Samples per direction per cell of the reference lattice: the midpoint
+//  rule of the kernel moments over a cut cell's fluid part errs by about
+//  1/(2 n) of the boundary's share of the cell, below 1% at 8
+static const label referenceSamples = 8;
+
+} // End namespace Foam
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -23,8 +36,24 @@ Foam::freeSurface::freeSurface(const uniformGrid& grid, const dictionary& dict)
     liquid_(grid.nIndex(), false),
     interior_(grid.nIndex(), false),
     nLiquid_(0),
-    cellFraction_(nullptr)
+    cellFraction_(nullptr),
+    nCorners_(grid.nDim() == 3 ? 8 : 4)
 {
+    const labelVector n(grid_.n());
+    const label stride[3] = {1, n.x(), n.x()*n.y()};
+    label k = 0;
+    for (direction d = 0; d < 3; ++d)
+    {
+        dims_[d] = d;
+        if (grid_.solved(d)) dims_[k++] = d;
+    }
+    for (label ci = 0; ci < nCorners_; ++ci)
+    {
+        cornerOffset_[ci] =
+            (ci & 1)*stride[dims_[0]] + ((ci >> 1) & 1)*stride[dims_[1]]
+          + (grid_.nDim() == 3 ? ((ci >> 2) & 1)*stride[dims_[2]] : 0);
+    }
+
     if (thetaMin_ <= 0 || thetaMin_ > 0.5)
     {
         FatalIOErrorInFunction(dict)
@@ -34,7 +63,194 @@ Foam::freeSurface::freeSurface(const uniformGrid& grid, const dictionary& dict)
 }
 
 
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+inline void Foam::freeSurface::deposit
+(
+    const point& x,
+    const label own,
+    const scalar w0,
+    const scalarField& cellFraction,
+    scalarField& target
+) const
+{
+    // Multilinear deposit on the cell centres; weight that would land on a
+    // cell that does not exist, or lies wholly in a solid, goes to the
+    // point's own cell: next to a wall on a grid line a regular lattice
+    // then still gives alpha = 1
+    const labelVector n(grid_.n());
+    const label stride[3] = {1, n.x(), n.x()*n.y()};
+    const point o(grid_.localOrigin());
+    const vector& rh = grid_.rSpacing();
+    const labelList& cells = grid_.cellLabels();
+    const label nDim = grid_.nDim();
+
+    scalar f[3] = {0, 0, 0};
+    label base = 0;
+    for (label k = 0; k < nDim; ++k)
+    {
+        const label e = dims_[k];
+        const scalar se = (x[e] - o[e])*rh[e] - 0.5;
+        const label nMax = n[e] - 2;
+        label b = label(floor(se));
+        b = b < 0 ? 0 : (b > nMax ? nMax : b);
+        const scalar fe = se - b;
+        f[k] = fe < 0 ? 0 : (fe > 1 ? 1 : fe);
+        base += b*stride[e];
+    }
+    scalar w[8];
+    uniformGrid::multilinearWeights(nDim, f, w);
+    scalar lost = 0;
+    for (label ci = 0; ci < nCorners_; ++ci)
+    {
+        const label idx = base + cornerOffset_[ci];
+        if (cells[idx] >= 0 && cellFraction[idx] > 0)
+        {
+            target[idx] += w0*w[ci];
+        }
+        else
+        {
+            lost += w[ci];
+        }
+    }
+    if (lost > 0)
+    {
+        target[own] += w0*lost;
+    }
+}
+
+
+Foam::label Foam::freeSurface::markNearSolid(const scalarField& cellFraction)
+{
+    const labelList& cells = grid_.cellLabels();
+    nearSolid_.setSize(cells.size());
+    nearSolid_ = false;
+    label nBoundary = 0;
+    forAll(cells, c)
+    {
+        if (cells[c] < 0 || cellFraction[c] >= 1) continue;
+        const labelVector ijk(grid_.ijk(c));
+
+        // A wholly solid cell with no fluid around it is no boundary
+        bool touchesFluid = cellFraction[c] > 0;
+        for (direction d = 0; d < 3 && !touchesFluid; ++d)
+        {
+            if (!grid_.solved(d)) continue;
+            for (const label s : {-1, 1})
+            {
+                labelVector m(ijk);
+                m[d] += s;
+                if (grid_.inBox(m) && cellFraction[grid_.index(m)] > 0)
+                {
+                    touchesFluid = true;
+                }
+            }
+        }
+        if (!touchesFluid) continue;
+        ++nBoundary;
+
+        labelVector o;
+        for (o.z() = -1; o.z() <= 1; ++o.z())
+        {
+            if (!grid_.solved(2) && o.z()) continue;
+            for (o.y() = -1; o.y() <= 1; ++o.y())
+            {
+                if (!grid_.solved(1) && o.y()) continue;
+                for (o.x() = -1; o.x() <= 1; ++o.x())
+                {
+                    if (!grid_.solved(0) && o.x()) continue;
+                    const labelVector m(ijk + o);
+                    if (grid_.inBox(m)) nearSolid_[grid_.index(m)] = true;
+                }
+            }
+        }
+    }
+    return nBoundary;
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::freeSurface::updateReference(const solidGeometry& solids)
+{
+    const scalarField& cf = solids.cellFraction();
+    if (!markNearSolid(cf))
+    {
+        reference_.clear();
+        return;
+    }
+
+    // The cells whose samples reach a nearSolid cell: its 3^nDim block
+    List<bool> sampled(nearSolid_.size(), false);
+    forAll(nearSolid_, c)
+    {
+        if (!nearSolid_[c]) continue;
+        const labelVector ijk(grid_.ijk(c));
+        labelVector o;
+        for (o.z() = -1; o.z() <= 1; ++o.z())
+        {
+            if (!grid_.solved(2) && o.z()) continue;
+            for (o.y() = -1; o.y() <= 1; ++o.y())
+            {
+                if (!grid_.solved(1) && o.y()) continue;
+                for (o.x() = -1; o.x() <= 1; ++o.x())
+                {
+                    if (!grid_.solved(0) && o.x()) continue;
+                    const labelVector m(ijk + o);
+                    if (grid_.inBox(m)) sampled[grid_.index(m)] = true;
+                }
+            }
+        }
+    }
+
+    // A regular lattice of samples of the fluid, deposited as particles
+    const label ns = referenceSamples;
+    labelVector nSub(1, 1, 1);
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (grid_.solved(d)) nSub[d] = ns;
+    }
+    const scalar w = 1.0/(nSub.x()*nSub.y()*nSub.z());
+    const vector& h = grid_.spacing();
+    const labelList& cells = grid_.cellLabels();
+
+    refDeposit_.setSize(cf.size());
+    refDeposit_ = 0;
+    forAll(sampled, c)
+    {
+        if (!sampled[c] || cells[c] < 0 || cf[c] <= 0) continue;
+        const point lo(grid_.cellCentre(grid_.ijk(c)) - 0.5*h);
+        labelVector s;
+        for (s.z() = 0; s.z() < nSub.z(); ++s.z())
+        {
+            for (s.y() = 0; s.y() < nSub.y(); ++s.y())
+            {
+                for (s.x() = 0; s.x() < nSub.x(); ++s.x())
+                {
+                    const point x
+                    (
+                        lo.x() + (s.x() + 0.5)*h.x()/nSub.x(),
+                        lo.y() + (s.y() + 0.5)*h.y()/nSub.y(),
+                        lo.z() + (s.z() + 0.5)*h.z()/nSub.z()
+                    );
+                    if (cf[c] < 1 && solids.inside(x)) continue;
+                    deposit(x, c, w, cf, refDeposit_);
+                }
+            }
+        }
+    }
+
+    reference_.setSize(cf.size());
+    reference_ = 1;
+    forAll(nearSolid_, c)
+    {
+        if (nearSolid_[c] && cf[c] > 0)
+        {
+            reference_[c] = refDeposit_[c]/cf[c];
+        }
+    }
+}
+
 
 void Foam::freeSurface::update
 (
@@ -48,65 +264,12 @@ void Foam::freeSurface::update
     const scalar vp = 1.0/particles.particlesPerCell();
     const labelList& cells = grid_.cellLabels();
 
-    // Multilinear deposit on the cell centres; weight that would land on a
-    // cell that does not exist, or lies wholly in a solid (a paddle moving
-    // through the grid), goes to the particle's own cell: next to a wall
-    // on a grid line a regular lattice then still gives alpha = 1
-    const label nDim = grid_.nDim();
-    label dims[3] = {0, 1, 2};
-    {
-        label k = 0;
-        for (direction d = 0; d < 3; ++d) if (grid_.solved(d)) dims[k++] = d;
-    }
-    const label stride[3] = {sx, sy, sz};
-    const label nC = nDim == 3 ? 8 : 4;
-    label off[8];
-    for (label ci = 0; ci < nC; ++ci)
-    {
-        off[ci] =
-            (ci & 1)*stride[dims[0]] + ((ci >> 1) & 1)*stride[dims[1]]
-          + (nDim == 3 ? ((ci >> 2) & 1)*stride[dims[2]] : 0);
-    }
-    const point o(grid_.localOrigin());
-    const vector& rh = grid_.rSpacing();
-
     alpha_ = 0;
     const DynamicList<point>& x = particles.x();
     const DynamicList<label>& pc = particles.cell();
-    scalar w[8];
     forAll(x, i)
     {
-        scalar f[3] = {0, 0, 0};
-        label base = 0;
-        for (label k = 0; k < nDim; ++k)
-        {
-            const label e = dims[k];
-            const scalar se = (x[i][e] - o[e])*rh[e] - 0.5;
-            const label nMax = n[e] - 2;
-            label b = label(floor(se));
-            b = b < 0 ? 0 : (b > nMax ? nMax : b);
-            const scalar fe = se - b;
-            f[k] = fe < 0 ? 0 : (fe > 1 ? 1 : fe);
-            base += b*stride[e];
-        }
-        uniformGrid::multilinearWeights(nDim, f, w);
-        scalar lost = 0;
-        for (label ci = 0; ci < nC; ++ci)
-        {
-            const label idx = base + off[ci];
-            if (cells[idx] >= 0 && cellFraction[idx] > 0)
-            {
-                alpha_[idx] += w[ci];
-            }
-            else
-            {
-                lost += w[ci];
-            }
-        }
-        if (lost > 0)
-        {
-            alpha_[pc[i]] += lost;
-        }
+        deposit(x[i], pc[i], 1, cellFraction, alpha_);
     }
 
     cellFraction_ = &cellFraction;

@@ -30,6 +30,14 @@ Description
     cells with all existing face neighbours liquid (where reseeding may add
     particles).
 
+    Near solids a uniform filling does not give alpha = 1 (the kernel of a
+    cell next to a cut cell reaches into the solid, and the fluid part of a
+    cut cell is not spread evenly over it). The reference filling there is
+    the same deposit of a fine regular lattice of samples (8 per direction
+    per cell) of the fluid: updateReference() builds it whenever the solids
+    change, for the cells within one cell of a solid's boundary (nearSolid);
+    reference() is 1 elsewhere.
+
 SourceFiles
     freeSurface.C
 
@@ -48,6 +56,7 @@ namespace Foam
 
 class picinParticles;
 class faceVelocity;
+class solidGeometry;
 
 /*---------------------------------------------------------------------------*\
                         Class freeSurface Declaration
@@ -84,8 +93,39 @@ class freeSurface
         //- Cell fluid fractions of the last update
         const scalarField* cellFraction_;
 
+        //- Kernel stencil: solved directions, corner offsets, corners
+        label dims_[3];
+        label cornerOffset_[8];
+        label nCorners_;
+
+        //- Cells whose kernel block (3^nDim) holds a solid boundary cell
+        List<bool> nearSolid_;
+
+        //- Reference filling of nearSolid cells (alpha units)
+        scalarField reference_;
+
+        //- Scratch deposit of the reference lattice
+        scalarField refDeposit_;
+
 
     // Private Member Functions
+
+        //- Add weight w of a point at x in structured cell own to target
+        //  with the multilinear hat kernel on the cell centres; the part
+        //  that would land on a missing or wholly solid cell goes to own
+        inline void deposit
+        (
+            const point& x,
+            const label own,
+            const scalar w,
+            const scalarField& cellFraction,
+            scalarField& target
+        ) const;
+
+        //- Cells with fluid fraction below 1 that exist and touch fluid
+        //  (the solids' boundary cells): nearSolid_ marks their 3^nDim
+        //  blocks; returns the boundary cells' count
+        label markNearSolid(const scalarField& cellFraction);
 
         //- Level set at a cell centre from its particle volume fraction.
         //  The hat kernel turns a plane surface at signed distance s h
@@ -130,6 +170,17 @@ public:
             const scalarField& cellFraction,
             const faceVelocity* U = nullptr
         );
+
+        //- Rebuild the reference filling near the solids (when they have
+        //  changed); nothing to do without solids
+        void updateReference(const solidGeometry& solids);
+
+        //- Cells whose kernel reaches a solid's boundary
+        const List<bool>& nearSolid() const { return nearSolid_; }
+
+        //- Reference filling (alpha of a uniform filling of the fluid) of
+        //  a nearSolid cell
+        scalar reference(const label c) const { return reference_[c]; }
 
         const scalarField& alpha() const { return alpha_; }
         const scalarField& phi() const { return phi_; }

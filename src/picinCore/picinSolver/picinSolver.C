@@ -294,6 +294,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
         zeroGradientFvPatchScalarField::typeName
     ),
     surfaceUpToDate_(false),
+    solidsChanged_(true),
     CoMax_(0),
     CoMean_(0),
     cost_(0.0),
@@ -491,6 +492,7 @@ void Foam::picinSolver::updateSolids()
     solids_.update();
     // The liquid cells depend on the cut cells: rebuild the surface
     surfaceUpToDate_ = false;
+    if (solids_.anyMoving()) solidsChanged_ = true;
 }
 
 
@@ -515,6 +517,11 @@ void Foam::picinSolver::reconstructSurface()
         return;
     }
     startClock();
+    if (solidsChanged_)
+    {
+        surface_.updateReference(solids_);
+        solidsChanged_ = false;
+    }
     surface_.update(particles_, U_.cellFraction(), &U_);
     surfaceUpToDate_ = true;
     // The first reconstruction of a step (from the particles at its
@@ -734,6 +741,11 @@ void Foam::picinSolver::write()
         pf.write();
     }
 
+    if (solids_.any())
+    {
+        writeFluidFraction();
+    }
+
     const vectorField& C = mesh_.C().primitiveField();
     const scalarField& p = p_.primitiveField();
     scalarField& prgh = p_rgh_.primitiveFieldRef();
@@ -744,6 +756,34 @@ void Foam::picinSolver::write()
     p_rgh_.correctBoundaryConditions();
 
     particles_.write();
+}
+
+
+void Foam::picinSolver::writeFluidFraction() const
+{
+    // The cells' fluid volume fraction: 0 inside solids, 1 in the open,
+    // for ParaView (a contour at 0.5 draws the solids)
+    volScalarField f
+    (
+        IOobject
+        (
+            "fluidFraction",
+            mesh_.time().timeName(),
+            mesh_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh_,
+        dimensionedScalar(dimless, Zero),
+        zeroGradientFvPatchScalarField::typeName
+    );
+    scalarField& fi = f.primitiveFieldRef();
+    forAll(fi, celli)
+    {
+        fi[celli] = solids_.cellFraction()[grid_.cellIndex(celli)];
+    }
+    f.correctBoundaryConditions();
+    f.write();
 }
 
 

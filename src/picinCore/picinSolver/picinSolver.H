@@ -26,7 +26,8 @@ Description
       correctParticleDensity()  displace particles towards uniform density
       reseedParticles()    models act on the moved particles; optional
                            reseeding (particles per cell within bounds)
-      write()              U, p, p_rgh, alpha.water and the cloud
+      write()              U, p, p_rgh, alpha.water and the cloud (and the
+                           cells' fluidFraction when there are solids)
 
     It is the IOdictionary constant/picinProperties, registered with the
     mesh, so function objects find it with
@@ -203,6 +204,9 @@ private:
         //- Has the surface been rebuilt since the particles last moved?
         bool surfaceUpToDate_;
 
+        //- Have the solids changed since the surface's reference filling?
+        bool solidsChanged_;
+
         //- Courant numbers of the particles at the start of the step
         scalar CoMax_;
         scalar CoMean_;
@@ -224,6 +228,9 @@ private:
 
         //- Seed from alpha or read the cloud of the start time
         void initParticles();
+
+        //- Write the cells' fluid fraction (field fluidFraction)
+        void writeFluidFraction() const;
 
         //- Timing
         void startClock() { tick_ = std::chrono::steady_clock::now(); }

@@ -25,36 +25,6 @@ Foam::pressureProjection::pressureProjection(const uniformGrid& grid)
         faceIdx_[facei] = grid_.faceIndexOf(facei);
     }
 
-    // The 3^nDim block of offsets, and the hat kernel's cell moments for
-    // each: 3/4 for the own cell and 1/8 for either neighbour, per solved
-    // direction
-    static const scalar K[3] = {0.125, 0.75, 0.125};
-    labelVector lo(Zero), hi(Zero);
-    for (direction d = 0; d < 3; ++d)
-    {
-        if (grid_.solved(d))
-        {
-            lo[d] = -1;
-            hi[d] = 1;
-        }
-    }
-    labelVector o;
-    for (o.z() = lo.z(); o.z() <= hi.z(); ++o.z())
-    {
-        for (o.y() = lo.y(); o.y() <= hi.y(); ++o.y())
-        {
-            for (o.x() = lo.x(); o.x() <= hi.x(); ++o.x())
-            {
-                scalar w = 1;
-                for (direction d = 0; d < 3; ++d)
-                {
-                    if (grid_.solved(d)) w *= K[o[d] + 1];
-                }
-                block_.append(o);
-                blockWeight_.append(w);
-            }
-        }
-    }
 }
 
 
@@ -294,54 +264,6 @@ Foam::solverPerformance Foam::pressureProjection::solve
 }
 
 
-void Foam::pressureProjection::markNearSolid(const scalarField& cellFraction)
-{
-    // The blocks around the cut and solid cells (few: a paddle's column or
-    // a structure's outline; none, and nothing to do, without solids)
-    const labelList& cells = grid_.cellLabels();
-    nearSolid_.setSize(cells.size());
-    nearSolid_ = false;
-    forAll(cells, c)
-    {
-        if (cells[c] < 0 || cellFraction[c] >= 1) continue;
-        const labelVector ijk(grid_.ijk(c));
-        for (const labelVector& o : block_)
-        {
-            const labelVector m(ijk + o);
-            if (grid_.inBox(m)) nearSolid_[grid_.index(m)] = true;
-        }
-    }
-}
-
-
-Foam::scalar Foam::pressureProjection::referenceFraction
-(
-    const label c,
-    const scalarField& cellFraction
-) const
-{
-    // Fluid of the neighbours reaching c, and the weight the fluid of c
-    // loses to neighbours that cannot take it (folded back into c)
-    const labelList& cells = grid_.cellLabels();
-    const labelVector ijk(grid_.ijk(c));
-    scalar ref = 0, folded = 0;
-    forAll(block_, bi)
-    {
-        const labelVector m(ijk + block_[bi]);
-        const label mi = grid_.inBox(m) ? grid_.index(m) : -1;
-        if (mi >= 0 && cells[mi] >= 0 && cellFraction[mi] > 0)
-        {
-            ref += blockWeight_[bi]*cellFraction[mi];
-        }
-        else
-        {
-            folded += blockWeight_[bi];
-        }
-    }
-    return ref + folded*cellFraction[c];
-}
-
-
 Foam::solverPerformance Foam::pressureProjection::solveDensity
 (
     faceVelocity& D,
@@ -359,28 +281,27 @@ Foam::solverPerformance Foam::pressureProjection::solveDensity
     const scalarField& alpha = surface.alpha();
 
     const faceVelocity& U = D;
-    markNearSolid(U.cellFraction());
+    const List<bool>& nearSolid = surface.nearSolid();
     fvScalarMatrix qEqn(q, q.dimensions()/dimArea);
     scalarField& source = qEqn.source();
     forAll(source, celli)
     {
         const label c = grid_.cellIndex(celli);
         scalar s = 0;
-        if (nearSolid_[c])
+        if (nearSolid.size() && nearSolid[c])
         {
             // Cut cells, and the cells whose kernel reaches into one: a
-            // uniform filling does not give alpha = 1 there (next to a cut
-            // cell less than half open, down to 7/8), so the density is
-            // taken against the reference filling, and only its excess is
-            // relieved: the reference is approximate, and filling up
-            // would pump particles against the solid. (Left alone, the
-            // particles the paddle overtakes piled up at its face in a
-            // layer that grew with every stroke, and the level fell.)
+            // uniform filling does not give alpha = 1 there, so the density
+            // is taken against the reference filling, and only its excess
+            // is relieved: filling up would pump particles against the
+            // solid. (Left alone, the particles the paddle overtakes piled
+            // up at its face in a layer that grew with every stroke, and
+            // the level fell.)
             const scalar f = U.cellFraction()[c];
-            if (f > 0 && liquid[c])
+            const scalar ref = surface.reference(c);
+            if (f > 0 && liquid[c] && ref > SMALL)
             {
-                const scalar ref = referenceFraction(c, U.cellFraction());
-                s = max(alpha[c]*f/max(ref, SMALL) - 1, scalar(0));
+                s = max(alpha[c]/ref - 1, scalar(0));
             }
         }
         else if (interior[c])

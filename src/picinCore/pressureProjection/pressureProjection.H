@@ -68,36 +68,6 @@ class pressureProjection
         //- Divergence per structured cell of the last projection
         scalarField div_;
 
-        //- Cells whose kernel neighbourhood (the 3^nDim block) holds a cut
-        //  or solid cell
-        List<bool> nearSolid_;
-
-        //- Offsets of the 3^nDim block and the hat kernel's cell moments
-        //  for each (the share of a uniform filling of the neighbour that
-        //  lands on the centre cell)
-        DynamicList<labelVector> block_;
-        DynamicList<scalar> blockWeight_;
-
-
-    // Private Member Functions
-
-        //- Mark in nearSolid_ the cells within one cell (faces, edges and
-        //  corners) of a cell with fluid fraction below 1
-        void markNearSolid(const scalarField& cellFraction);
-
-        //- Particle volume fraction (relative to the whole cell) that a
-        //  uniform filling of the fluid gives cell c, with each cell's
-        //  fluid spread evenly over it: the hat kernel's cell moments
-        //  (3/4 own, 1/8 each neighbour, per direction), and the weight
-        //  bound for cells that do not exist or are wholly solid folded
-        //  back, as freeSurface does. 1 away from solids; exact next to
-        //  walls on grid lines, approximate at cut cells.
-        scalar referenceFraction
-        (
-            const label c,
-            const scalarField& cellFraction
-        ) const;
-
 
 public:
 

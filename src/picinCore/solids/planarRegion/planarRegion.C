@@ -21,7 +21,10 @@ namespace Foam
 //  least) far above
 static const scalar onBoundaryTol = 1e-10;
 
-static scalar signedArea(const UList<vector2D>& P)
+} // End namespace Foam
+
+
+Foam::scalar Foam::planarRegion::signedArea(const UList<vector2D>& P)
 {
     scalar a = 0;
     const label n = P.size();
@@ -33,6 +36,10 @@ static scalar signedArea(const UList<vector2D>& P)
     }
     return 0.5*a;
 }
+
+
+namespace Foam
+{
 
 
 //- Sutherland-Hodgman: keep the part of in on the side s*(x_c - v) >= 0

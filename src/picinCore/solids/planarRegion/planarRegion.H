@@ -98,6 +98,9 @@ public:
 
     // Member Functions
 
+        //- Signed area of a loop (positive counter-clockwise)
+        static scalar signedArea(const UList<vector2D>& loop);
+
         const List<List<vector2D>>& loops() const { return loops_; }
 
         //- Lower and upper corners of the bounding rectangle

@@ -25,6 +25,17 @@ static const scalar solidGapFraction = 1e-3;
 //- At most this many moves per particle and step (two solids meeting)
 static const label maxKeepOutMoves = 2;
 
+//- Fractions this close to 0 or 1 are round-off of a whole cell or face:
+//  clipped areas carry an error of about 1e-16 times the coordinates over
+//  the cell size (a 1e-16 sliver of 'fluid' left a wholly solid cell of
+//  a 1:20 slope counted as cut, with p = 0 in it)
+static const scalar fractionSnap = 1e-9;
+
+static inline scalar snapFraction(const scalar f)
+{
+    return f < fractionSnap ? 0 : (f > 1 - fractionSnap ? 1 : f);
+}
+
 } // End namespace Foam
 
 
@@ -73,12 +84,12 @@ void Foam::solidGeometry::calcWalls()
 }
 
 
-void Foam::solidGeometry::readFixed()
+void Foam::solidGeometry::readFixed(const word& dictName)
 {
     const fvMesh& mesh = grid_.mesh();
     IOobject io
     (
-        "solids",
+        dictName,
         mesh.time().constant(),
         mesh,
         IOobject::MUST_READ,
@@ -214,10 +225,11 @@ void Foam::solidGeometry::cut(const solidShape& s, const vector& U)
                 {
                     continue;
                 }
-                const scalar f = s.solidFraction(cellBox(c));
+                const scalar f = snapFraction(s.solidFraction(cellBox(c)));
                 if (f > 0)
                 {
-                    cellFraction_[idx] = max(cellFraction_[idx] - f, scalar(0));
+                    cellFraction_[idx] =
+                        snapFraction(max(cellFraction_[idx] - f, scalar(0)));
                 }
             }
         }
@@ -238,10 +250,11 @@ void Foam::solidGeometry::cut(const solidShape& s, const vector& U)
                 {
                     const label idx = grid_.faceIndex(d, c);
                     if (A[idx] <= 0) continue;
-                    const scalar fs = s.faceSolidFraction(d, faceBox(d, c));
+                    const scalar fs =
+                        snapFraction(s.faceSolidFraction(d, faceBox(d, c)));
                     if (fs > 0)
                     {
-                        A[idx] = max(A[idx] - fs, scalar(0));
+                        A[idx] = snapFraction(max(A[idx] - fs, scalar(0)));
                         us[idx] = U[d];
                     }
                 }
@@ -325,13 +338,17 @@ Foam::label Foam::solidGeometry::nearestSolid
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::solidGeometry::solidGeometry(const uniformGrid& grid)
+Foam::solidGeometry::solidGeometry
+(
+    const uniformGrid& grid,
+    const word& dictName
+)
 :
     grid_(grid),
     nMoved_(0)
 {
     calcWalls();
-    readFixed();
+    readFixed(dictName);
     openStatic_ = open_;
     cellFractionStatic_ = cellFraction_;
 }
@@ -397,6 +414,14 @@ void Foam::solidGeometry::update()
     {
         cut(*moving_[i], movingU_[i]);
     }
+}
+
+
+bool Foam::solidGeometry::inside(const point& p) const
+{
+    scalar dist;
+    vector n, U;
+    return nearestSolid(p, 0, dist, n, U) >= 0 && dist < 0;
 }
 
 

@@ -97,8 +97,8 @@ class solidGeometry
         //- The walls of the mesh: 1 on internal and coupled faces, else 0
         void calcWalls();
 
-        //- Read constant/solids and cut the fixed solids
-        void readFixed();
+        //- Read constant/<dictName> and cut the fixed solids
+        void readFixed(const word& dictName);
 
         //- The structured cells whose boxes overlap bb: [lo, hi] (false if
         //  none)
@@ -133,8 +133,12 @@ public:
     // Constructors
 
         //- Walls of the grid's mesh and the fixed solids of
-        //  constant/solids
-        explicit solidGeometry(const uniformGrid& grid);
+        //  constant/<dictName>
+        explicit solidGeometry
+        (
+            const uniformGrid& grid,
+            const word& dictName = "solids"
+        );
 
         solidGeometry(const solidGeometry&) = delete;
         void operator=(const solidGeometry&) = delete;
@@ -187,6 +191,10 @@ public:
             //- The fixed geometry, then every moving solid in its current
             //  placement cut into it
             void update();
+
+
+        //- Is p strictly inside a solid?
+        bool inside(const point& p) const;
 
 
         // Particles

@@ -9,6 +9,7 @@ License
 
 #include "triSurfaceShape.H"
 #include "Time.H"
+#include "orientedSurface.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -69,7 +70,6 @@ Foam::solidShapes::triSurfaceShape::slice
     const List<labelledTri>& faces = surf.localFaces();
     const edgeList& edges = surf.edges();
     const labelListList& fe = surf.faceEdges();
-    const vectorField& nf = surf.faceNormals();
     const label e = axis_;
 
     // The side of each point (a point on the plane counts as below, so
@@ -92,9 +92,17 @@ Foam::solidShapes::triSurfaceShape::slice
         crosses[edgei] = true;
     }
 
-    // Each cut triangle gives a segment between its two crossing edges,
-    // oriented so that the solid (against the normal) lies on its left
-    labelList next(edges.size(), -1);
+    // Each cut triangle joins its two crossing edges; on a closed surface
+    // every crossing edge is joined to two others, and the joins form
+    // closed outlines (whatever the orientation of the triangles)
+    List<labelPair> adj(edges.size(), labelPair(-1, -1));
+    auto join = [&](const label a, const label b) -> bool
+    {
+        if (adj[a].first() < 0) adj[a].first() = b;
+        else if (adj[a].second() < 0) adj[a].second() = b;
+        else return false;
+        return true;
+    };
     forAll(faces, facei)
     {
         label e1 = -1, e2 = -1;
@@ -105,25 +113,31 @@ Foam::solidShapes::triSurfaceShape::slice
             else e2 = edgei;
         }
         if (e1 < 0 || e2 < 0) continue;
-        const vector2D n2(project(nf[facei]));
-        const vector2D t(-n2.y(), n2.x());
-        if (((xp[e2] - xp[e1]) & t) < 0) std::swap(e1, e2);
-        next[e1] = e2;
+        if (!join(e1, e2) || !join(e2, e1))
+        {
+            FatalIOErrorInFunction(dict)
+                << "solid " << name_ << ": the surface is not a closed"
+                << " manifold where the mesh's mid-plane cuts it, near "
+                << pts[edges[e1].start()] << exit(FatalIOError);
+        }
     }
 
-    // Chain the segments into loops
+    // Walk the outlines
     DynamicList<List<vector2D>> loops;
     List<bool> used(edges.size(), false);
-    forAll(next, start)
+    forAll(adj, start)
     {
         if (!crosses[start] || used[start]) continue;
         DynamicList<vector2D> loop;
-        label edgei = start;
+        label prev = -1, edgei = start;
         while (edgei >= 0 && !used[edgei])
         {
             used[edgei] = true;
             loop.append(xp[edgei]);
-            edgei = next[edgei];
+            const labelPair& nb = adj[edgei];
+            const label nxt = (nb.first() != prev) ? nb.first() : nb.second();
+            prev = edgei;
+            edgei = nxt;
         }
         if (edgei != start)
         {
@@ -131,10 +145,31 @@ Foam::solidShapes::triSurfaceShape::slice
                 << "solid " << name_ << ": the section of the surface by the"
                 << " mesh's mid-plane is not a closed outline near ("
                 << loop.last().x() << " " << loop.last().y() << ")" << nl
-                << "    Check that the surface is closed and consistently"
-                << " oriented" << exit(FatalIOError);
+                << "    Check that the surface is closed" << exit(FatalIOError);
         }
         if (loop.size() >= 3) loops.append(loop);
+    }
+
+    // Outer outlines counter-clockwise, holes (inside an odd number of
+    // other outlines) clockwise
+    forAll(loops, li)
+    {
+        label depth = 0;
+        forAll(loops, lj)
+        {
+            if (lj == li) continue;
+            const planarRegion other(List<List<vector2D>>(1, loops[lj]));
+            if (other.inside(loops[li][0])) ++depth;
+        }
+        const bool ccw = planarRegion::signedArea(loops[li]) > 0;
+        const bool wantCcw = (depth % 2 == 0);
+        if (ccw != wantCcw)
+        {
+            List<vector2D>& L = loops[li];
+            List<vector2D> r(L.size());
+            forAll(L, i) r[i] = L[L.size() - 1 - i];
+            L.transfer(r);
+        }
     }
     return List<List<vector2D>>(std::move(loops));
 }
@@ -239,6 +274,8 @@ Foam::solidShapes::triSurfaceShape::triSurfaceShape
     }
     else
     {
+        // Normals out of the solid: the inside test counts on them
+        orientedSurface::orient(surf(), bb_.max() + bb_.span(), true);
         surface_ = std::move(surf);
         search_.reset(new triSurfaceSearch(surface_()));
     }

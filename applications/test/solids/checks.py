@@ -1,0 +1,159 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Assertions on the solids tests; prints PASS:/FAIL: lines.
+
+    checks.py fractions NAME LOG --tol T [--volume V]
+    checks.py stillWater NAME CASE --depth H --polygons "x y, ...; x y, ..."
+    checks.py refused NAME CASE PHRASE [PHRASE ...]
+"""
+
+import argparse
+import os
+import re
+import sys
+
+import numpy as np
+
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(here, "..", "..", "..", "validation", "scripts"))
+from foamCase import FoamCase, read_foam_file  # noqa: E402
+
+nFail = 0
+
+
+def check(name, ok, detail):
+    global nFail
+    print("%s: %s %s" % ("PASS" if ok else "FAIL", name, detail))
+    if not ok:
+        nFail += 1
+
+
+def keys(path):
+    out = {}
+    for line in open(path):
+        parts = line.split()
+        if len(parts) == 2:
+            try:
+                out[parts[0]] = float(parts[1])
+            except ValueError:
+                pass
+    return out
+
+
+def fractions(a):
+    k = keys(a.log)
+    if "cellDiff" not in k:
+        check(a.name, False, "no comparison in %s" % a.log)
+        return
+    ok = k["cellDiff"] <= a.tol and k["faceDiff"] <= a.tol
+    check(a.name, ok, "largest difference of cell fractions %.3g, face fractions %.3g "
+          "(limit %g; %d and %d cut cells)" % (k["cellDiff"], k["faceDiff"], a.tol,
+                                              k["nCutA"], k["nCutB"]))
+    if a.volume is not None:
+        err = abs(k["solidVolumeA"] / a.volume - 1)
+        check(a.name + "Volume", err < 1e-10,
+              "solid volume from the fractions %.15g m3, exact %.15g, relative error %.2g "
+              "(limit 1e-10)" % (k["solidVolumeA"], a.volume, err))
+
+
+def polygons(text):
+    return [np.array([[float(v) for v in p.split()] for p in poly.split(",")])
+            for poly in text.split(";")]
+
+
+def inside(poly, X):
+    """Even-odd test of points X (n x 2) against polygon poly (m x 2)."""
+    x, y = X[:, 0], X[:, 1]
+    res = np.zeros(len(X), dtype=bool)
+    m = len(poly)
+    for i in range(m):
+        (x0, y0), (x1, y1) = poly[i], poly[(i + 1) % m]
+        crosses = (y0 > y) != (y1 > y)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            xc = x0 + (y - y0) * (x1 - x0) / (y1 - y0)
+        res ^= crosses & (x < xc)
+    return res
+
+
+def read_positions(case, tname, cloud="particles"):
+    text = read_foam_file(os.path.join(case.path, tname, "lagrangian", cloud, "positions"))
+    pts = re.findall(r"\(\s*([-+\d.eE]+)\s+([-+\d.eE]+)\s+([-+\d.eE]+)\s*\)", text)
+    return np.array(pts, dtype=float)
+
+
+def stillWater(a):
+    case = FoamCase(a.case)
+    g = case.read_g()
+    gmag = np.linalg.norm(g)
+    t, tname = case.times()[-1]
+    log = open(os.path.join(case.path, "log.picinFoam")).read()
+    rho = 1000.0
+    h = a.depth
+
+    steps = len(re.findall(r"^Time = ", log, re.M))
+    check(a.name + ".steps", steps >= 2000, "%d time steps (need >= 2000)" % steps)
+
+    # Cut cells make no spurious currents
+    U = case.read_field(tname, "U")
+    alpha = case.read_field(tname, "alpha.water")
+    frac = case.read_field(tname, "fluidFraction")
+    wet = (alpha > 0.5) & (frac > 0)
+    umax = np.abs(U[wet]).max()
+    lim = 1e-3 * np.sqrt(gmag * h)
+    check(a.name + ".rest", umax < lim,
+          "max|U| = %.3g m/s in the water at t = %g (limit 1e-3 sqrt(g h) = %.3g)"
+          % (umax, t, lim))
+
+    # Pressure in the cut cells under water against hydrostatics
+    p = case.read_field(tname, "p")
+    C = case.cell_centres
+    y = C[:, 1]
+    cut = (frac > 0) & (frac < 1) & (y < h - 0.05)
+    pTheory = rho * gmag * (h - y[cut])
+    err = np.abs(p[cut] - pTheory).max() / (rho * gmag * h)
+    check(a.name + ".cutCellPressure", cut.sum() > 0 and err < 0.01,
+          "largest |p - rho g (h - y)| in %d submerged cut cells %.3f%% of rho g h (limit 1%%)"
+          % (cut.sum(), 100 * err))
+
+    counts = [int(m) for m in re.findall(r"^Particles: (\d+)", log, re.M)]
+    check(a.name + ".particleCount", len(counts) > 0 and min(counts) == max(counts),
+          "particles min %d max %d over the run" % (min(counts), max(counts)))
+
+    X = read_positions(case, tname)[:, :2]
+    nIn = sum(int(inside(poly, X).sum()) for poly in polygons(a.polygons))
+    check(a.name + ".noParticleInSolid", nIn == 0,
+          "%d of %d particles inside a solid at t = %g" % (nIn, len(X), t))
+
+    moved = [int(m) for m in re.findall(r"moved out of solids: (\d+)", log)]
+    print("INFO: %s particles moved out of solids in %d of %d steps, %d in all"
+          % (a.name, len(moved), steps, sum(moved)))
+
+
+def refused(a):
+    log = open(os.path.join(a.case, "log.picinFoam")).read()
+    fatal = "FOAM FATAL" in log
+    missing = [ph for ph in a.phrases if ph not in log]
+    steps = len(re.findall(r"^Time = ", log, re.M))
+    ok = fatal and not missing and steps == 0
+    first = re.search(r"FOAM FATAL.*?\n\n(.*?)\n\n", log, re.S)
+    check(a.name, ok, "refused before the first step: %s%s" % (
+        (first.group(1).strip().replace("\n", " ")[:200] if first else "no fatal error"),
+        ("; missing: %s" % missing) if missing else ""))
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    p = sub.add_parser("fractions"); p.add_argument("name"); p.add_argument("log")
+    p.add_argument("--tol", type=float, required=True); p.add_argument("--volume", type=float)
+    p = sub.add_parser("stillWater"); p.add_argument("name"); p.add_argument("case")
+    p.add_argument("--depth", type=float, required=True); p.add_argument("--polygons", required=True)
+    p = sub.add_parser("refused"); p.add_argument("name"); p.add_argument("case")
+    p.add_argument("phrases", nargs="+")
+    a = ap.parse_args()
+    {"fractions": fractions, "stillWater": stillWater, "refused": refused}[a.cmd](a)
+    sys.exit(1 if nFail else 0)
+
+
+if __name__ == "__main__":
+    main()

@@ -15,6 +15,8 @@ Description
 
         solidVolume<X>   the solid volume the cell fractions give
         nCut<X>          cells cut (0 < fluid fraction < 1)
+        nSliver<X>       cells the solid crosses but leaves less than 1%
+                         fluid, made solid
         cellDiff         largest |fluid fraction A - B| over the cells
         faceDiff         largest |open fraction A - B| over the faces
 
@@ -35,17 +37,35 @@ using namespace Foam;
 static void stats(const solidGeometry& s, const uniformGrid& grid, const word& tag)
 {
     scalar vol = 0;
-    label nCut = 0;
+    label nCut = 0, nSliver = 0;
     const scalarField& f = s.cellFraction();
     forAll(f, c)
     {
         if (grid.cellLabel(c) < 0) continue;
         vol += 1 - f[c];
         if (f[c] > 0 && f[c] < 1) ++nCut;
+        if (f[c] == 0)
+        {
+            // A solid cell with a face still partly open to a neighbour's
+            // side was a sliver: count the solid cells that some solid
+            // leaves with fluid by its exact fraction
+            scalar fs = 0;
+            forAll(s.fixed(), i)
+            {
+                const point lo
+                (
+                    grid.localOrigin()
+                  + cmptMultiply(vector(grid.ijk(c)), grid.spacing())
+                );
+                fs = max(fs, s.fixed()[i].solidFraction(boundBox(lo, lo + grid.spacing())));
+            }
+            if (fs < 1 - 1e-6) ++nSliver;
+        }
     }
     Sout<< "solidVolume" << tag << " "
         << vol*grid.cellVolume() << nl
-        << "nCut" << tag << " " << nCut << endl;
+        << "nCut" << tag << " " << nCut << nl
+        << "nSliver" << tag << " " << nSliver << endl;
 }
 
 

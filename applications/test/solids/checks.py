@@ -3,7 +3,7 @@
 """Assertions on the solids tests; prints PASS:/FAIL: lines.
 
     checks.py fractions NAME LOG --tol T [--volume V]
-    checks.py stillWater NAME CASE --depth H --polygons "x y, ...; x y, ..."
+    checks.py stillWater NAME CASE --depth H --polygons "x y, ...; x y, ..." [--limit F]
     checks.py refused NAME CASE PHRASE [PHRASE ...]
 """
 
@@ -50,10 +50,15 @@ def fractions(a):
           "(limit %g; %d and %d cut cells)" % (k["cellDiff"], k["faceDiff"], a.tol,
                                               k["nCutA"], k["nCutB"]))
     if a.volume is not None:
-        err = abs(k["solidVolumeA"] / a.volume - 1)
-        check(a.name + "Volume", err < 1e-10,
-              "solid volume from the fractions %.15g m3, exact %.15g, relative error %.2g "
-              "(limit 1e-10)" % (k["solidVolumeA"], a.volume, err))
+        # Cut cells with less than 1% fluid are made solid
+        # (solidGeometry::minFluidFraction): the volume may exceed the
+        # polygons' by at most 1% of a cell per cut cell
+        gain = k["solidVolumeA"] - a.volume
+        bound = (k["nCutA"] + k["nSliverA"]) * 0.01 * a.cell_volume
+        check(a.name + "Volume", -1e-12 * a.volume <= gain <= bound,
+              "solid volume from the fractions %.12g m3, exact %.12g, larger by %.3g m3 "
+              "(%d slivers made solid; limit 1%% of a cell per cut cell, %.3g m3)"
+              % (k["solidVolumeA"], a.volume, gain, k["nSliverA"], bound))
 
 
 def polygons(text):
@@ -93,16 +98,22 @@ def stillWater(a):
     steps = len(re.findall(r"^Time = ", log, re.M))
     check(a.name + ".steps", steps >= 2000, "%d time steps (need >= 2000)" % steps)
 
-    # Cut cells make no spurious currents
-    U = case.read_field(tname, "U")
-    alpha = case.read_field(tname, "alpha.water")
-    frac = case.read_field(tname, "fluidFraction")
-    wet = (alpha > 0.5) & (frac > 0)
-    umax = np.abs(U[wet]).max()
-    lim = 1e-3 * np.sqrt(gmag * h)
+    # Cut cells make no spurious currents: the largest speed in the water
+    # over the written times
+    umax, tmax = 0.0, 0.0
+    for tw, tn in case.times(include_zero=False):
+        U = case.read_field(tn, "U")
+        alpha = case.read_field(tn, "alpha.water")
+        frac = case.read_field(tn, "fluidFraction")
+        wet = (alpha > 0.5) & (frac > 0)
+        u = np.linalg.norm(U[wet], axis=1).max()
+        if u > umax:
+            umax, tmax = u, tw
+    lim = a.limit * np.sqrt(gmag * h)
     check(a.name + ".rest", umax < lim,
-          "max|U| = %.3g m/s in the water at t = %g (limit 1e-3 sqrt(g h) = %.3g)"
-          % (umax, t, lim))
+          "max|U| = %.3g m/s = %.2g sqrt(g h) in the water, at t = %g (limit %g sqrt(g h) = %.3g)"
+          % (umax, umax / np.sqrt(gmag * h), tmax, a.limit, lim))
+    frac = case.read_field(tname, "fluidFraction")
 
     # Pressure in the cut cells under water against hydrostatics
     p = case.read_field(tname, "p")
@@ -146,8 +157,10 @@ def main():
     sub = ap.add_subparsers(dest="cmd", required=True)
     p = sub.add_parser("fractions"); p.add_argument("name"); p.add_argument("log")
     p.add_argument("--tol", type=float, required=True); p.add_argument("--volume", type=float)
+    p.add_argument("--cell-volume", dest="cell_volume", type=float, default=8e-6)
     p = sub.add_parser("stillWater"); p.add_argument("name"); p.add_argument("case")
     p.add_argument("--depth", type=float, required=True); p.add_argument("--polygons", required=True)
+    p.add_argument("--limit", type=float, default=1e-3)
     p = sub.add_parser("refused"); p.add_argument("name"); p.add_argument("case")
     p.add_argument("phrases", nargs="+")
     a = ap.parse_args()

@@ -17,10 +17,19 @@ License
 namespace Foam
 {
 
-//- Samples per direction per cell of the reference lattice: the midpoint
-//  rule of the kernel moments over a cut cell's fluid part errs by about
-//  1/(2 n) of the boundary's share of the cell, below 1% at 8
-static const label referenceSamples = 8;
+//- Samples per direction per cell of the reference lattice (2D, 3D): the
+//  midpoint rule of the kernel moments over a cut cell's fluid part errs
+//  by up to about 1/(2 n) of the boundary's share of a cell (above a 1:20
+//  slope 1.7% at 8 per direction)
+static const label referenceSamples2D = 16;
+static const label referenceSamples3D = 8;
+
+//- A cut cell's level set comes from its own filling against the reference
+//  when a uniform filling would give it at least this much kernel weight
+//  (in cells' volume); below, the kernel barely reaches its fluid and it
+//  takes its uncut neighbours' level set
+static const scalar minReferenceWeight = 0.1;
+
 
 } // End namespace Foam
 
@@ -36,6 +45,7 @@ Foam::freeSurface::freeSurface(const uniformGrid& grid, const dictionary& dict)
     liquid_(grid.nIndex(), false),
     interior_(grid.nIndex(), false),
     nLiquid_(0),
+    nPerCell_(1),
     cellFraction_(nullptr),
     nCorners_(grid.nDim() == 3 ? 8 : 4)
 {
@@ -61,6 +71,8 @@ Foam::freeSurface::freeSurface(const uniformGrid& grid, const dictionary& dict)
             << exit(FatalIOError);
     }
 }
+
+
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -204,7 +216,8 @@ void Foam::freeSurface::updateReference(const solidGeometry& solids)
     }
 
     // A regular lattice of samples of the fluid, deposited as particles
-    const label ns = referenceSamples;
+    const label ns =
+        grid_.nDim() == 3 ? referenceSamples3D : referenceSamples2D;
     labelVector nSub(1, 1, 1);
     for (direction d = 0; d < 3; ++d)
     {
@@ -252,81 +265,91 @@ void Foam::freeSurface::updateReference(const solidGeometry& solids)
 }
 
 
-void Foam::freeSurface::update
-(
-    const picinParticles& particles,
-    const scalarField& cellFraction,
-    const faceVelocity* U
-)
+void Foam::freeSurface::levelSetCells()
 {
-    const labelVector n(grid_.n());
-    const label sx = 1, sy = n.x(), sz = n.x()*n.y();
-    const scalar vp = 1.0/particles.particlesPerCell();
-    const labelList& cells = grid_.cellLabels();
-
-    alpha_ = 0;
-    const DynamicList<point>& x = particles.x();
-    const DynamicList<label>& pc = particles.cell();
-    forAll(x, i)
-    {
-        deposit(x[i], pc[i], 1, cellFraction, alpha_);
-    }
-
-    cellFraction_ = &cellFraction;
+    const scalarField& cf = *cellFraction_;
     const scalar h = cmptMin(grid_.spacing());
-    nLiquid_ = 0;
-    bool anyCut = false;
+    const bool ref = reference_.size();
     forAll(alpha_, c)
     {
-        const scalar f = cellFraction[c];
-        alpha_[c] *= (f < 1 ? vp/max(f, 1e-3) : vp);
-        phi_[c] = levelSet(alpha_[c], h);
-        if (f < 1 && f > 0) anyCut = true;
-    }
-
-    // Cut cells (0 < f < 1): the kernel does not see their fluid part
-    // well (the centre may lie in the solid), so they take the level set
-    // of their uncut neighbours, weighted by the open fraction of the face
-    // between them
-    if (anyCut && U)
-    {
-        forAll(alpha_, c)
+        // Near a solid the filling is measured against the reference (a
+        // uniform filling of the fluid gives 1), so that the kernel's plane
+        // response is inverted as in the open. In a cut cell the ratio is
+        // that of the deposits (the fluid fraction cancels), as smooth as
+        // elsewhere where the kernel reaches enough of the cell's fluid;
+        // the others are left to extendLevelSet (GREAT until then)
+        const bool near = ref && nearSolid_[c];
+        const bool cut = cf[c] > 0 && cf[c] < 1;
+        if (cut && !(near && refDeposit_[c] >= minReferenceWeight))
         {
-            const scalar f = cellFraction[c];
-            if (!(f < 1 && f > 0)) continue;
-            const labelVector ijk(grid_.ijk(c));
-            scalar sw = 0, sphi = 0;
-            for (direction d = 0; d < 3; ++d)
-            {
-                if (!grid_.solved(d)) continue;
-                const label s = d == 0 ? sx : (d == 1 ? sy : sz);
-                const scalarField& A = U->open(d);
-                // Low neighbour through face (ijk), high through ijk + e_d
-                if (ijk[d] > 0 && cellFraction[c - s] >= 1)
-                {
-                    const scalar w = A[grid_.faceIndex(d, ijk)];
-                    sw += w;
-                    sphi += w*phi_[c - s];
-                }
-                if (ijk[d] < n[d] - 1 && cellFraction[c + s] >= 1)
-                {
-                    labelVector hi(ijk);
-                    hi[d] += 1;
-                    const scalar w = A[grid_.faceIndex(d, hi)];
-                    sw += w;
-                    sphi += w*phi_[c + s];
-                }
-            }
-            if (sw > 0)
-            {
-                phi_[c] = sphi/sw;
-            }
+            phi_[c] = GREAT;
+        }
+        else
+        {
+            phi_[c] = levelSet
+            (
+                near ? alpha_[c]/max(reference_[c], SMALL) : alpha_[c],
+                h
+            );
         }
     }
+}
+
+
+void Foam::freeSurface::extendLevelSet(const faceVelocity* U)
+{
+    // Cut cells that the kernel barely reaches (or all cut cells, without
+    // a reference) take the level set of their uncut face neighbours,
+    // weighted by the open fraction of the face between them. (Tried
+    // instead: a least-squares plane through the level set of the open
+    // water within two cells; at a steep beach and a tilted box piercing
+    // still water it stirred the water at 3-26 mm/s, against 2 mm/s.)
+    const scalarField& cf = *cellFraction_;
+    const labelVector n(grid_.n());
+    const label stride[3] = {1, n.x(), n.x()*n.y()};
+    const scalar h = cmptMin(grid_.spacing());
 
     forAll(alpha_, c)
     {
-        liquid_[c] = cellFraction[c] > 0 && phi_[c] < 0;
+        if (phi_[c] < GREAT) continue;
+        const labelVector ijk(grid_.ijk(c));
+        scalar sw = 0, sphi = 0;
+        for (direction d = 0; d < 3 && U; ++d)
+        {
+            if (!grid_.solved(d)) continue;
+            const label s = stride[d];
+            const scalarField& A = U->open(d);
+            if (ijk[d] > 0 && cf[c - s] >= 1)
+            {
+                const scalar w = A[grid_.faceIndex(d, ijk)];
+                sw += w;
+                sphi += w*phi_[c - s];
+            }
+            if (ijk[d] < n[d] - 1 && cf[c + s] >= 1)
+            {
+                labelVector hi(ijk);
+                hi[d] += 1;
+                const scalar w = A[grid_.faceIndex(d, hi)];
+                sw += w;
+                sphi += w*phi_[c + s];
+            }
+        }
+        phi_[c] = sw > 0 ? sphi/sw : levelSet(alpha_[c], h);
+    }
+}
+
+
+void Foam::freeSurface::markLiquid()
+{
+    const scalarField& cf = *cellFraction_;
+    const labelList& cells = grid_.cellLabels();
+    const labelVector n(grid_.n());
+    const label stride[3] = {1, n.x(), n.x()*n.y()};
+
+    nLiquid_ = 0;
+    forAll(alpha_, c)
+    {
+        liquid_[c] = cf[c] > 0 && phi_[c] < 0;
         if (liquid_[c]) ++nLiquid_;
     }
 
@@ -340,12 +363,12 @@ void Foam::freeSurface::update
             for (ijk.x() = 0; ijk.x() < n.x(); ++ijk.x(), ++c)
             {
                 interior_[c] = false;
-                if (!liquid_[c] || cellFraction[c] < 1) continue;
+                if (!liquid_[c] || cf[c] < 1) continue;
                 bool all = true;
                 for (direction d = 0; d < 3 && all; ++d)
                 {
                     if (!grid_.solved(d)) continue;
-                    const label s = d == 0 ? sx : (d == 1 ? sy : sz);
+                    const label s = stride[d];
                     if (ijk[d] > 0 && cells[c - s] >= 0 && !liquid_[c - s])
                     {
                         all = false;
@@ -363,6 +386,43 @@ void Foam::freeSurface::update
             }
         }
     }
+}
+
+
+void Foam::freeSurface::update
+(
+    const picinParticles& particles,
+    const scalarField& cellFraction,
+    const faceVelocity* U
+)
+{
+    cellFraction_ = &cellFraction;
+    nPerCell_ = particles.particlesPerCell();
+
+    // Particle volume fraction: the deposit, per particle volume, relative
+    // to the fluid part of cut cells
+    alpha_ = 0;
+    const DynamicList<point>& x = particles.x();
+    const DynamicList<label>& pc = particles.cell();
+    forAll(x, i)
+    {
+        deposit(x[i], pc[i], 1, cellFraction, alpha_);
+    }
+    const scalar vp = 1.0/nPerCell_;
+    bool anyCut = false;
+    forAll(alpha_, c)
+    {
+        const scalar f = cellFraction[c];
+        alpha_[c] *= (f < 1 ? vp/max(f, SMALL) : vp);
+        if (f > 0 && f < 1) anyCut = true;
+    }
+
+    levelSetCells();
+    if (anyCut)
+    {
+        extendLevelSet(U);
+    }
+    markLiquid();
 }
 
 

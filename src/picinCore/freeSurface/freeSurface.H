@@ -90,6 +90,9 @@ class freeSurface
         //- Number of liquid cells
         label nLiquid_;
 
+        //- Particles per cell of the particles of the last update
+        label nPerCell_;
+
         //- Cell fluid fractions of the last update
         const scalarField* cellFraction_;
 
@@ -121,6 +124,16 @@ class freeSurface
             const scalarField& cellFraction,
             scalarField& target
         ) const;
+
+        //- Level set of each cell from its filling (cut cells the kernel
+        //  barely reaches: GREAT until extendLevelSet)
+        void levelSetCells();
+
+        //- Level set of those cut cells from their uncut neighbours
+        void extendLevelSet(const faceVelocity* U);
+
+        //- Liquid and interior flags from the level set
+        void markLiquid();
 
         //- Cells with fluid fraction below 1 that exist and touch fluid
         //  (the solids' boundary cells): nearSolid_ marks their 3^nDim
@@ -187,6 +200,9 @@ public:
         const List<bool>& liquid() const { return liquid_; }
         const List<bool>& interior() const { return interior_; }
         label nLiquid() const { return nLiquid_; }
+
+        //- Particles per cell of a uniform filling
+        label particlesPerCell() const { return nPerCell_; }
 
         //- Ghost-fluid fraction of the distance from liquid cell l to air
         //  cell a at which the surface lies

@@ -282,6 +282,7 @@ Foam::solverPerformance Foam::pressureProjection::solveDensity
 
     const faceVelocity& U = D;
     const List<bool>& nearSolid = surface.nearSolid();
+    const scalar nPerCell = surface.particlesPerCell();
     fvScalarMatrix qEqn(q, q.dimensions()/dimArea);
     scalarField& source = qEqn.source();
     forAll(source, celli)
@@ -297,11 +298,18 @@ Foam::solverPerformance Foam::pressureProjection::solveDensity
             // solid. (Left alone, the particles the paddle overtakes piled
             // up at its face in a layer that grew with every stroke, and
             // the level fell.)
+            //
+            // A cut cell holds a whole number of particles, not f N: the
+            // excess of up to one particle is that rounding, not a
+            // compression, and relieving it only pushes the particle to a
+            // neighbour and back (still water over a 1:20 slope stirred at
+            // 1 cm/s). So one particle's volume of excess is let be.
             const scalar f = U.cellFraction()[c];
             const scalar ref = surface.reference(c);
             if (f > 0 && liquid[c] && ref > SMALL)
             {
-                s = max(alpha[c]/ref - 1, scalar(0));
+                const scalar slack = f < 1 ? 1/(nPerCell*f*ref) : 0;
+                s = max(alpha[c]/ref - 1 - slack, scalar(0));
             }
         }
         else if (interior[c])

@@ -31,6 +31,13 @@ static const label maxKeepOutMoves = 2;
 //  a 1:20 slope counted as cut, with p = 0 in it)
 static const scalar fractionSnap = 1e-9;
 
+//- A cut cell with less fluid than this share of its volume is taken as
+//  solid: its particle count cannot follow so small a share (a 1e-5 sliver
+//  on a steep beach read as air in the middle of the water and, through the
+//  ghost-fluid condition on its faces, stirred still water at 5 mm/s); the
+//  volume given up is below 1% of a cell per cut cell
+static const scalar minFluidFraction = 0.01;
+
 static inline scalar snapFraction(const scalar f)
 {
     return f < fractionSnap ? 0 : (f > 1 - fractionSnap ? 1 : f);
@@ -262,18 +269,20 @@ void Foam::solidGeometry::cut(const solidShape& s, const vector& U)
         }
     }
 
-    closeSolidCells(lo, hi);
+    closeSolidCells(lo, hi, U);
 }
 
 
 void Foam::solidGeometry::closeSolidCells
 (
     const labelVector& lo,
-    const labelVector& hi
+    const labelVector& hi,
+    const vector& U
 )
 {
-    // A face of a wholly solid cell is closed, whatever its own fraction
-    // says (a sampled surface may leave a sliver open): no water may flow
+    // A face of a wholly solid cell is closed and moves with the solid,
+    // whatever its own fraction says (a sampled surface may leave a sliver
+    // open, and slivers of fluid are taken as solid): no water may flow
     // into a cell that has no room for it
     labelVector c;
     for (c.z() = lo.z(); c.z() <= hi.z(); ++c.z())
@@ -283,17 +292,28 @@ void Foam::solidGeometry::closeSolidCells
             for (c.x() = lo.x(); c.x() <= hi.x(); ++c.x())
             {
                 const label idx = grid_.index(c);
-                if (grid_.cellLabel(idx) < 0 || cellFraction_[idx] > 0)
+                if
+                (
+                    grid_.cellLabel(idx) < 0
+                 || cellFraction_[idx] >= minFluidFraction
+                )
                 {
                     continue;
                 }
+                cellFraction_[idx] = 0;
                 for (direction d = 0; d < 3; ++d)
                 {
                     if (!grid_.solved(d)) continue;
                     labelVector cHi(c);
                     cHi[d] += 1;
-                    open_[d][grid_.faceIndex(d, c)] = 0;
-                    open_[d][grid_.faceIndex(d, cHi)] = 0;
+                    for (const label fi : {grid_.faceIndex(d, c), grid_.faceIndex(d, cHi)})
+                    {
+                        if (open_[d][fi] > 0)
+                        {
+                            open_[d][fi] = 0;
+                            uSolid_[d][fi] = U[d];
+                        }
+                    }
                 }
             }
         }

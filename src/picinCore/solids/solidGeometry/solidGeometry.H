@@ -112,8 +112,14 @@ class solidGeometry
         //- Cut one solid with velocity U into the current fractions
         void cut(const solidShape& s, const vector& U);
 
-        //- Close the faces of wholly solid cells in [lo, hi]
-        void closeSolidCells(const labelVector& lo, const labelVector& hi);
+        //- Make the cells in [lo, hi] with almost no fluid solid, and close
+        //  the faces of the solid cells, moving with velocity U
+        void closeSolidCells
+        (
+            const labelVector& lo,
+            const labelVector& hi,
+            const vector& U
+        );
 
         //- The solid that p is deepest inside or within gap of: its index
         //  (fixed solids first, then the moving ones; -1 if none), signed

@@ -23,6 +23,11 @@ namespace functionObjects
 }
 }
 
+// A zone thinner than a cell along the axis holds the particles of one
+// column at most, and damps nothing of a wave many cells long
+const Foam::scalar Foam::functionObjects::relaxationZone::minZoneCells = 1;
+
+
 const Foam::Enum<Foam::functionObjects::relaxationZone::weightType>
 Foam::functionObjects::relaxationZone::weightNames
 ({
@@ -84,15 +89,50 @@ bool Foam::functionObjects::relaxationZone::read(const dictionary& dict)
 {
     fvMeshFunctionObject::read(dict);
 
+    const uniformGrid& grid = picin_.grid();
     axis_ = uniformGrid::readAxis(dict, "axis");
+    const char* axisName = vector::componentNames[axis_];
+    if (!grid.solved(axis_))
+    {
+        FatalIOErrorInFunction(dict)
+            << "axis " << axisName << " is the empty direction of this 2D"
+            << " mesh: the zone would relax every particle or none" << nl
+            << "    Set axis to the direction the waves travel in (one of"
+            << " the solved directions, usually x)" << exit(FatalIOError);
+    }
 
     start_ = dict.get<scalar>("start");
     end_ = dict.get<scalar>("end");
-    if (mag(end_ - start_) < SMALL)
+
+    // The zone must hold particles: its length, and the part of it inside
+    // the grid, at least minZoneCells cells along the axis
+    const scalar h = grid.spacing()[axis_];
+    const scalar lo = grid.origin()[axis_];
+    const scalar hi = lo + grid.globalN()[axis_]*h;
+    if (mag(end_ - start_) < minZoneCells*h)
     {
         FatalIOErrorInFunction(dict)
-            << "start " << start_ << " and end " << end_
-            << " must differ" << exit(FatalIOError);
+            << "start " << start_ << " and end " << end_ << " give a zone of "
+            << (mag(end_ - start_) < SMALL ? "zero length" : "length ")
+            << (mag(end_ - start_) < SMALL ? "" : Foam::name(mag(end_ - start_)))
+            << " along " << axisName << ", shorter than a cell (" << h
+            << "): it absorbs nothing" << nl
+            << "    start is where the relaxation begins (R = 0), end where"
+            << " it is complete (R = 1), usually the wall the waves run"
+            << " into (" << hi << "); a zone one or two wave lengths long"
+            << " absorbs" << exit(FatalIOError);
+    }
+    const scalar zoneLo = min(start_, end_);
+    const scalar zoneHi = max(start_, end_);
+    if (min(zoneHi, hi) - max(zoneLo, lo) < minZoneCells*h)
+    {
+        FatalIOErrorInFunction(dict)
+            << "start " << start_ << " and end " << end_ << " along "
+            << axisName << " lie outside the grid [" << lo << ", " << hi
+            << "]: the zone holds no particle and absorbs nothing" << nl
+            << "    Put start and end inside the grid; end is where the"
+            << " relaxation is complete, usually the wall the waves run"
+            << " into (" << hi << ")" << exit(FatalIOError);
     }
     weight_ = weightNames.getOrDefault("weight", dict, EXPONENTIAL);
     exponent_ = dict.getOrDefault<scalar>("exponent", 3.5);

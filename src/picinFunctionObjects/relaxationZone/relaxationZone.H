@@ -35,13 +35,17 @@ Usage
     {
         type            relaxationZone;
         libs            (picinFunctionObjects);
-        axis            x;
+        axis            x;          // a solved direction, not the empty one
         start           41.7;       // R = 0 here
-        end             45;         // R = 1 here (end < start: reversed)
+        end             45;         // R = 1 here (end < start: reversed);
+                                    // the zone must be at least a cell
+                                    // long inside the grid
         weight          exponential;   // linear | exponential | cosine
         exponent        3.5;
         targetVelocity  (0 0 0);
         PIC             true;       // pure PIC inside the zone
+        // relaxationTime 0.2;      // s: relaxation 1 - exp(-R dt/tau) per
+                                    // step (default: R per step, eq. 9)
         // box          (0 0 -1) (45 3 1);   // limit the zone across
     }
     \endverbatim
@@ -79,6 +83,9 @@ public:
 
     enum weightType { LINEAR, EXPONENTIAL, COSINE };
     static const Enum<weightType> weightNames;
+
+    //- Smallest zone, in cells along the axis, inside the grid
+    static const scalar minZoneCells;
 
 
 private:

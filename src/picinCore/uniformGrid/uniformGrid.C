@@ -10,6 +10,8 @@ License
 #include "uniformGrid.H"
 #include "emptyPolyPatch.H"
 #include "wedgePolyPatch.H"
+#include "coupledPolyPatch.H"
+#include "processorPolyPatch.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -61,6 +63,21 @@ void Foam::uniformGrid::calcGeometry()
             FatalErrorInFunction
                 << "Patch " << pp.name() << " is a wedge: axisymmetric meshes"
                 << " are not supported by picinFoam" << exit(FatalError);
+        }
+        // Coupled patches other than the processor boundaries of a
+        // decomposed mesh (cyclic, cyclicAMI, cyclicACMI, ...): the
+        // transfers and the projection treat every boundary as a wall, so
+        // a periodic flow would pile up against it
+        if (isA<coupledPolyPatch>(pp) && !isA<processorPolyPatch>(pp))
+        {
+            FatalErrorInFunction
+                << "Patch " << pp.name() << " in " << meshDir/"boundary"
+                << " is of type " << pp.type() << ": picinFoam treats"
+                << " boundaries as walls and cyclic patches are not"
+                << " supported yet" << nl
+                << "    Make " << pp.name() << " (and its neighbour) a wall"
+                << " patch, e.g. type wall; in system/blockMeshDict"
+                << exit(FatalError);
         }
         if (isA<emptyPolyPatch>(pp) && pp.size())
         {

@@ -26,7 +26,9 @@ Description
     (any of the three); that direction is not solved and has n = 1.
 
     A mesh that is not uniform or not axis-aligned is refused with a
-    FatalError that names the direction and the sizes found.
+    FatalError that names the direction and the sizes found; so are wedge
+    patches and coupled patches other than processor boundaries (cyclic,
+    cyclicAMI, ...: every boundary is a wall for picinFoam).
 
     Parallel: on a decomposed mesh each processor addresses the box of its
     own cells inside the global grid: origin(), spacing() and globalN() are

@@ -11,6 +11,16 @@ License
 #include "faceVelocity.H"
 #include "SortableList.H"
 
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+// 2^3: the seeding fills the lowest N points of an m^3 sub-cell lattice
+// (subCellPositions), so fewer than 8 in 3D fill the lower half of each
+// cell only; the particles then settle into a uniform packing, and the still
+// water level of a tank fell and rose again by 2 cm with 4 per cell (issue
+// 13). In 2D 4 = 2^2 is a full lattice.
+const Foam::label Foam::picinParticles::minPerCell3D = 8;
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::picinParticles::picinParticles
@@ -43,6 +53,16 @@ Foam::picinParticles::picinParticles
     {
         FatalIOErrorInFunction(dict)
             << "particlesPerCell " << nPerCell_ << " out of range [1, 64]"
+            << exit(FatalIOError);
+    }
+    if (grid.nDim() == 3 && nPerCell_ < minPerCell3D)
+    {
+        FatalIOErrorInFunction(dict)
+            << "particlesPerCell " << nPerCell_ << " is too few for a 3D"
+            << " grid: " << minPerCell3D << " is the smallest count that"
+            << " keeps the still water level (with fewer it drifts)" << nl
+            << "    Set particlesPerCell " << minPerCell3D << " (the 3D"
+            << " default) or more, or leave the entry out"
             << exit(FatalIOError);
     }
     if (jitter_ < 0 || jitter_ > 1)

@@ -22,7 +22,8 @@ Description
     Dictionary (constant/picinProperties):
     \verbatim
         cloudName           particles;  // lagrangian/<cloudName>
-        particlesPerCell    4;          // default 4 in 2D, 8 in 3D
+        particlesPerCell    4;          // default 4 in 2D, 8 in 3D (and
+                                        // at least 8 in 3D)
         jitter              0.5;        // random offset, fraction of the
                                         // sub-cell size (0: regular)
         seed                1234;       // random seed of the jitter
@@ -127,6 +128,12 @@ class picinParticles
 
 
 public:
+
+    // Static Data
+
+        //- Fewest particles per cell at seeding in 3D
+        static const label minPerCell3D;
+
 
     // Constructors
 

@@ -20,6 +20,17 @@ License
 // 13). In 2D 4 = 2^2 is a full lattice.
 const Foam::label Foam::picinParticles::minPerCell3D = 8;
 
+// Round-off of a field written in ASCII or interpolated (mapFields, a
+// result of interFoam, whose MULES bounds alpha to about its solver
+// tolerance): nothing to report
+const Foam::scalar Foam::picinParticles::alphaRoundOff = 1e-6;
+
+// Below half a particle at the largest particlesPerCell accepted (0.5/64):
+// the seeding rounds alpha N to whole particles, so clipping a departure
+// this small changes the count of no cell and the seeded volume is that of
+// the field. A larger one is a wrong value (a percentage, a -1 for
+// "unset"): the water seeded would not be the water asked for
+const Foam::scalar Foam::picinParticles::alphaTolerance = 0.005;
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -175,6 +186,42 @@ void Foam::picinParticles::seed
     cell_.clear();
 
     const scalarField& a = alpha.primitiveField();
+
+    // Values outside [0, 1]: clipped below by the count of particles,
+    // above by the sub-cells of a cell
+    label nOutside = 0;
+    label nRefused = 0;
+    forAll(a, celli)
+    {
+        const scalar excess = max(-a[celli], a[celli] - 1);
+        if (excess > alphaRoundOff) ++nOutside;
+        if (excess > alphaTolerance) ++nRefused;
+    }
+    reduce(nOutside, sumOp<label>());
+    reduce(nRefused, sumOp<label>());
+    if (nOutside)
+    {
+        const fileName file(alpha.instance()/alpha.name());
+        const scalar aMin = gMin(a);
+        const scalar aMax = gMax(a);
+        if (nRefused)
+        {
+            FatalErrorInFunction
+                << file.c_str() << " is outside [0, 1] in " << nOutside
+                << " cells (range [" << aMin << ", " << aMax << "]), in "
+                << nRefused << " of them by more than " << alphaTolerance
+                << ": the particles seeded would not hold the water of the"
+                << " field" << nl
+                << "    Write a volume fraction in [0, 1] (e.g. setFields"
+                << " with volScalarFieldValue " << alpha.name()
+                << " 1 for water)" << exit(FatalError);
+        }
+        WarningInFunction
+            << file.c_str() << " is outside [0, 1] in " << nOutside
+            << " cells (range [" << aMin << ", " << aMax
+            << "]): clipped to [0, 1] for seeding" << endl;
+    }
+
     forAll(a, celli)
     {
         const label np = min(nSub, label(a[celli]*nPerCell_ + 0.5));

@@ -134,6 +134,13 @@ public:
         //- Fewest particles per cell at seeding in 3D
         static const label minPerCell3D;
 
+        //- Departure of the seeding field from [0, 1] taken as round-off
+        static const scalar alphaRoundOff;
+
+        //- Largest departure of the seeding field from [0, 1] accepted
+        //  (clipped, with a warning); more is refused
+        static const scalar alphaTolerance;
+
 
     // Constructors
 
@@ -176,7 +183,9 @@ public:
 
             //- Seed particlesPerCell per cell from a volume fraction:
             //  round(alpha N) particles per cell, the lowest sub-cells
-            //  first along g; velocity from U
+            //  first along g; velocity from U. alpha outside [0, 1] by
+            //  more than alphaRoundOff is clipped with a warning, by more
+            //  than alphaTolerance refused (FatalError)
             void seed
             (
                 const volScalarField& alpha,

@@ -81,6 +81,14 @@ public:
         virtual void limitDeltaT(const picinSolver&, scalar& dt) const
         {}
 
+        //- The largest speed the model gives the flow (m/s; a paddle's
+        //  speed, a target velocity): part of the velocity scale against
+        //  which the solver tells a runaway solution
+        virtual scalar velocityScale() const
+        {
+            return 0;
+        }
+
         //- Start of a step, time already advanced: move solids, set the
         //  open fractions and solid velocities of the faces
         virtual void updateSolids(picinSolver&)

@@ -18,6 +18,11 @@ namespace Foam
     defineTypeNameAndDebug(picinSolver, 0);
 }
 
+// Two orders of magnitude above any speed the case can produce (free fall
+// from far above the domain, the paddle, the initial flow): only a solution
+// that has blown up gets there
+const Foam::scalar Foam::picinSolver::runawayFactor = 100;
+
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -288,6 +293,8 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     surfaceUpToDate_(false),
     CoMax_(0),
     CoMean_(0),
+    initialSpeed_(0),
+    velocityScaleReported_(false),
     cost_(0.0),
     nSteps_(0),
     particleSteps_(0)
@@ -354,6 +361,12 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
         << endl;
 
     initParticles();
+
+    forAll(particles_.u(), i)
+    {
+        initialSpeed_ = max(initialSpeed_, mag(particles_.u()[i]));
+    }
+    reduce(initialSpeed_, maxOp<scalar>());
 }
 
 
@@ -404,6 +417,26 @@ void Foam::picinSolver::removeModel(picinModel& model)
 }
 
 
+Foam::scalar Foam::picinSolver::freeFallSpeed() const
+{
+    // Gravity-driven flow in this box cannot go faster than free fall
+    // across it
+    const vector L(cmptMultiply(vector(grid_.globalN()), grid_.spacing()));
+    return sqrt(2*mag(g_)*mag(L));
+}
+
+
+Foam::scalar Foam::picinSolver::velocityScale() const
+{
+    scalar u = max(initialSpeed_, freeFallSpeed());
+    forAll(models_, i)
+    {
+        u = max(u, models_[i]->velocityScale());
+    }
+    return u;
+}
+
+
 void Foam::picinSolver::setDeltaT()
 {
     Time& runTime = const_cast<Time&>(mesh_.time());
@@ -415,17 +448,33 @@ void Foam::picinSolver::setDeltaT()
         particles_.checkFinite("the last time step");
     }
 
-    // Gravity-driven flow in this box cannot go faster than free fall from
-    // far above it: anything beyond is a runaway solution
-    const vector L(cmptMultiply(vector(grid_.globalN()), grid_.spacing()));
-    const scalar uLimit = 100*sqrt(2*mag(g_)*mag(L)) + SMALL;
+    // Nothing in the case moves the water faster than its velocity scale:
+    // far beyond it is a runaway solution
+    const scalar uScale = velocityScale();
+    const scalar uLimit = runawayFactor*uScale + SMALL;
+    if (!velocityScaleReported_)
+    {
+        Info<< "Velocity scale " << uScale << " m/s (initial particle"
+            << " speed " << initialSpeed_ << ", free fall "
+            << freeFallSpeed();
+        forAll(models_, i)
+        {
+            Info<< ", " << models_[i]->modelName() << " "
+                << models_[i]->velocityScale();
+        }
+        Info<< "): a particle faster than " << uLimit
+            << " m/s is a runaway" << endl;
+        velocityScaleReported_ = true;
+    }
     const scalar uMax = rateMax*cmptMax(grid_.spacing());
     if (uMax > uLimit)
     {
         FatalErrorInFunction
             << "Runaway solution at time " << runTime.timeName()
             << ": particle velocity " << uMax << " m/s exceeds " << uLimit
-            << " m/s (100 x free fall across the domain)" << nl
+            << " m/s (" << runawayFactor << " x the velocity scale " << uScale
+            << " m/s of the case: initial particle speed, free fall across"
+            << " the domain, paddles)" << nl
             << "    Reduce maxCo or maxDeltaT in system/controlDict"
             << exit(FatalError);
     }

@@ -201,6 +201,12 @@ private:
         scalar CoMax_;
         scalar CoMean_;
 
+        //- Largest particle speed at the start of the run
+        scalar initialSpeed_;
+
+        //- Has the velocity scale been reported?
+        bool velocityScaleReported_;
+
         //- Cost per phase (s) and steps
         FixedList<double, NPHASES> cost_;
         label nSteps_;
@@ -219,12 +225,22 @@ private:
         //- Seed from alpha or read the cloud of the start time
         void initParticles();
 
+        //- Free fall across the domain (0 without gravity)
+        scalar freeFallSpeed() const;
+
         //- Timing
         void startClock() { tick_ = std::chrono::steady_clock::now(); }
         void stopClock(const phase ph);
 
 
 public:
+
+    // Static Data
+
+        //- A particle faster than this multiple of the velocity scale is
+        //  a runaway solution
+        static const scalar runawayFactor;
+
 
     //- Runtime type information
     TypeName("picinSolver");
@@ -282,7 +298,14 @@ public:
 
         // Time step
 
-            //- Courant number of the particles and the new deltaT
+            //- Velocity scale of the case (m/s): the largest of the initial
+            //  particle speed, free fall across the domain (when there is
+            //  gravity) and the models' velocityScale()
+            scalar velocityScale() const;
+
+            //- Courant number of the particles and the new deltaT; a
+            //  particle faster than runawayFactor x velocityScale() stops
+            //  the run
             void setDeltaT();
 
 

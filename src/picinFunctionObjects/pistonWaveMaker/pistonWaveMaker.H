@@ -201,6 +201,7 @@ public:
 
             virtual const word& modelName() const { return name(); }
             virtual void limitDeltaT(const picinSolver&, scalar& dt) const;
+            virtual scalar velocityScale() const { return maxSpeed(); }
             virtual void updateSolids(picinSolver&);
             virtual void endStep(picinSolver&);
 

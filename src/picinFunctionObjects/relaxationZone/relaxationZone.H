@@ -150,6 +150,7 @@ public:
 
             virtual const word& modelName() const { return name(); }
             virtual bool picWeight(const picinSolver&, scalarField& w) const;
+            virtual scalar velocityScale() const { return mag(uTarget_); }
             virtual void endStep(picinSolver&);
 
 

@@ -23,6 +23,11 @@ namespace Foam
 // that has blown up gets there
 const Foam::scalar Foam::picinSolver::runawayFactor = 100;
 
+// A particle that crosses more than a cell per step skips the cells between:
+// the transfers and the surface lose it (the damBreak tutorial at a fixed
+// deltaT 0.02, Courant 25, lost 46% of its water)
+const Foam::scalar Foam::picinSolver::maxFixedCourant = 1;
+
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -295,6 +300,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     CoMean_(0),
     initialSpeed_(0),
     velocityScaleReported_(false),
+    courantWarned_(false),
     cost_(0.0),
     nSteps_(0),
     particleSteps_(0)
@@ -484,6 +490,20 @@ void Foam::picinSolver::setDeltaT()
     CoMean_ = rateMean*dt0;
 
     Info<< "Courant Number mean: " << CoMean_ << " max: " << CoMax_ << endl;
+
+    if (!adjustTimeStep_ && CoMax_ > maxFixedCourant && !courantWarned_)
+    {
+        IOWarningInFunction(runTime.controlDict())
+            << "adjustTimeStep no with deltaT " << dt0 << ": the particle"
+            << " Courant number is " << CoMax_ << " at time "
+            << runTime.timeName() << ", above " << maxFixedCourant
+            << " (particles cross more than a cell per step; water is lost)"
+            << nl << "    Set adjustTimeStep yes (maxCo " << maxCo_ << ")"
+            << " or a deltaT that keeps it below " << maxFixedCourant
+            << " in the fastest flow (now deltaT " << dt0*maxCo_/CoMax_
+            << " for Courant " << maxCo_ << "). Warned once." << endl;
+        courantWarned_ = true;
+    }
 
     if (debug)
     {

@@ -207,6 +207,9 @@ private:
         //- Has the velocity scale been reported?
         bool velocityScaleReported_;
 
+        //- Has a fixed time step above maxFixedCourant been warned about?
+        bool courantWarned_;
+
         //- Cost per phase (s) and steps
         FixedList<double, NPHASES> cost_;
         label nSteps_;
@@ -240,6 +243,10 @@ public:
         //- A particle faster than this multiple of the velocity scale is
         //  a runaway solution
         static const scalar runawayFactor;
+
+        //- Largest particle Courant number of a fixed time step
+        //  (adjustTimeStep no) that passes without a warning
+        static const scalar maxFixedCourant;
 
 
     //- Runtime type information

@@ -11,6 +11,14 @@ License
 #include "picinParticles.H"
 #include "faceVelocity.H"
 
+// * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::freeSurface::keywords()
+{
+    return wordList({"thetaMin", "invertKernel"});
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::freeSurface::freeSurface(const uniformGrid& grid, const dictionary& dict)

@@ -117,6 +117,12 @@ public:
         freeSurface(const uniformGrid& grid, const dictionary& dict);
 
 
+    // Static Functions
+
+        //- The entries of constant/picinProperties read here
+        static wordList keywords();
+
+
     // Member Functions
 
         //- Rebuild alpha, phi and the liquid flags from the particles.

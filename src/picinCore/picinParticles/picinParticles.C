@@ -97,6 +97,18 @@ Foam::picinParticles::picinParticles
 }
 
 
+// * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::picinParticles::keywords()
+{
+    return wordList
+    ({
+        "cloudName", "particlesPerCell", "jitter", "minParticlesPerCell",
+        "maxParticlesPerCell", "reseed", "seed"
+    });
+}
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 Foam::List<Foam::point> Foam::picinParticles::subCellPositions

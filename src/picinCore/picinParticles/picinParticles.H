@@ -148,6 +148,12 @@ public:
         picinParticles(const uniformGrid& grid, const dictionary& dict);
 
 
+    // Static Functions
+
+        //- The entries of constant/picinProperties read here
+        static wordList keywords();
+
+
     // Member Functions
 
         // Access

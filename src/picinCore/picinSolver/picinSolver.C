@@ -10,6 +10,7 @@ License
 #include "picinSolver.H"
 #include "zeroGradientFvPatchFields.H"
 #include "cloud.H"
+#include "dictionaryCheck.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -366,6 +367,13 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
         << "Liquid: rho " << rho_ << ", nu " << nu_ << "; gravity " << g_
         << endl;
 
+    // Misspelt entries would be ignored and their defaults used
+    dictionaryCheck check(*this, keywords());
+    check.add(picinParticles::keywords());
+    check.add(freeSurface::keywords());
+    check.add(particleTransfer::keywords());
+    check.warn();
+
     initParticles();
 
     forAll(particles_.u(), i)
@@ -388,6 +396,17 @@ Foam::picinSolver::~picinSolver()
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::picinSolver::keywords()
+{
+    return wordList
+    ({
+        "phase", "extrapolationLayers", "densityCorrection",
+        "densityCarryVelocity", "writeParticleFraction", "centredKick",
+        "advection"
+    });
+}
+
 
 Foam::picinSolver& Foam::picinSolver::New
 (

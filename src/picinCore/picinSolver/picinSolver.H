@@ -31,13 +31,17 @@ Description
     mesh, so function objects find it with
     mesh.lookupObject<picinSolver>("picinProperties").
 
-    constant/picinProperties (all entries optional):
+    constant/picinProperties (all entries optional; an entry that nothing
+    reads is warned about, with the nearest known entry):
     \verbatim
         transfer            FLIP;       // FLIP or APIC
         FLIPCoeffs          { ratio 0.97; }
         advection           RK2;        // RK2 or RK3
         particlesPerCell    4;          // 4 in 2D, 8 in 3D by default
+                                        // (at least 8 in 3D)
         jitter              0.5;
+        seed                1234;       // random seed of the jitter
+        reseed              false;      // refill/thin particles per cell
         minParticlesPerCell 2;
         maxParticlesPerCell 16;
         extrapolationLayers 4;
@@ -47,6 +51,9 @@ Description
         writeParticleFraction false;    // write the unclipped particle
                                         // volume fraction particleFraction
         thetaMin            0.01;       // smallest ghost-fluid fraction
+        invertKernel        true;       // level set from the kernel's
+                                        // plane response
+        centredKick         true;       // forces over the mean of two steps
         phase               water;      // seeds from 0/alpha.water
         cloudName           particles;
     \endverbatim
@@ -269,6 +276,10 @@ public:
 
             const fvMesh& mesh() const { return mesh_; }
             const uniformGrid& grid() const { return grid_; }
+
+            //- The entries of constant/picinProperties read here (the
+            //  other classes reading it declare theirs)
+            static wordList keywords();
 
             //- The picinSolver of a mesh; FatalIOError naming dict when
             //  the case is not run by picinFoam

@@ -9,6 +9,7 @@ License
 
 #include "pistonWaveMaker.H"
 #include "picinSolver.H"
+#include "dictionaryCheck.H"
 #include "waveTheory.H"
 #include "mathematicalConstants.H"
 #include "addToRunTimeSelectionTable.H"
@@ -42,6 +43,18 @@ Foam::functionObjects::pistonWaveMaker::rampNames
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::wordList Foam::functionObjects::pistonWaveMaker::keywords()
+{
+    return wordList
+    ({
+        "axis", "position", "startTime", "theory", "ramp", "depth",
+        "waveHeight", "omega", "wavePeriod", "nWaves", "rampTime",
+        // Function1: the entry, or its type and the coefficients
+        "displacement", "displacementCoeffs"
+    });
+}
+
 
 void Foam::functionObjects::pistonWaveMaker::ramp
 (
@@ -348,6 +361,11 @@ bool Foam::functionObjects::pistonWaveMaker::read(const dictionary& dict)
 {
     fvMeshFunctionObject::read(dict);
     writeFile::read(dict);
+
+    dictionaryCheck check(dict, dictionaryCheck::functionObjectKeywords());
+    check.add(dictionaryCheck::writeFileKeywords());
+    check.add(keywords());
+    check.warn();
 
     const uniformGrid& grid = picin_.grid();
     const vector& g = picin_.g();

@@ -57,6 +57,7 @@ Usage
         ramp            periods;    // periods | time | none
         nWaves          3;          // ramp periods: full waves between ramps
         // rampTime     3.2;        // ramp time
+        // startTime    0;          // the motion starts here
         // displacement table ((0 0) (1 0.01) ...);   // theory timeSeries
     }
     \endverbatim
@@ -145,6 +146,9 @@ private:
 
 
     // Private Member Functions
+
+        //- The entries of the dictionary read here
+        static wordList keywords();
 
         //- Ramp factor and its time derivative
         void ramp(const scalar t, scalar& f, scalar& df) const;

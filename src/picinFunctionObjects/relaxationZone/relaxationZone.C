@@ -9,6 +9,7 @@ License
 
 #include "relaxationZone.H"
 #include "picinSolver.H"
+#include "dictionaryCheck.H"
 #include "mathematicalConstants.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -35,6 +36,18 @@ Foam::functionObjects::relaxationZone::weightNames
     { weightType::EXPONENTIAL, "exponential" },
     { weightType::COSINE, "cosine" },
 });
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::wordList Foam::functionObjects::relaxationZone::keywords()
+{
+    return wordList
+    ({
+        "axis", "start", "end", "weight", "exponent", "targetVelocity",
+        "PIC", "relaxationTime", "box"
+    });
+}
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -88,6 +101,10 @@ Foam::scalar Foam::functionObjects::relaxationZone::weight
 bool Foam::functionObjects::relaxationZone::read(const dictionary& dict)
 {
     fvMeshFunctionObject::read(dict);
+
+    dictionaryCheck check(dict, dictionaryCheck::functionObjectKeywords());
+    check.add(keywords());
+    check.warn();
 
     const uniformGrid& grid = picin_.grid();
     axis_ = uniformGrid::readAxis(dict, "axis");

@@ -113,6 +113,9 @@ private:
 
     // Private Member Functions
 
+        //- The entries of the dictionary read here
+        static wordList keywords();
+
         //- Relative position s in the zone, or -1 outside
         inline scalar zoneCoordinate(const point& x) const;
 

@@ -9,6 +9,7 @@ License
 
 #include "waveGauges.H"
 #include "picinSolver.H"
+#include "dictionaryCheck.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -20,6 +21,14 @@ namespace functionObjects
     defineTypeNameAndDebug(waveGauges, 0);
     addToRunTimeSelectionTable(functionObject, waveGauges, dictionary);
 }
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::wordList Foam::functionObjects::waveGauges::keywords()
+{
+    return wordList({"gauges", "particleVolume", "stillWaterLevel"});
 }
 
 
@@ -94,6 +103,11 @@ bool Foam::functionObjects::waveGauges::read(const dictionary& dict)
 {
     fvMeshFunctionObject::read(dict);
     writeFile::read(dict);
+
+    dictionaryCheck check(dict, dictionaryCheck::functionObjectKeywords());
+    check.add(dictionaryCheck::writeFileKeywords());
+    check.add(keywords());
+    check.warn();
 
     gauges_ = dict.get<pointField>("gauges");
     particleVolume_ = dict.getOrDefault<bool>("particleVolume", false);

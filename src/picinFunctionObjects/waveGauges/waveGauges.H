@@ -40,6 +40,8 @@ Usage
         libs            (picinFunctionObjects);
         gauges          ((7.5 0 0.0125) (7.9 0 0.0125));
         // stillWaterLevel 2.5;
+        // particleVolume false;    // true: the particles' volume in the
+                                    // column instead of alpha.water
     }
     \endverbatim
 
@@ -99,6 +101,9 @@ class waveGauges
 
 
     // Private Member Functions
+
+        //- The entries of the dictionary read here
+        static wordList keywords();
 
         waveGauges(const waveGauges&) = delete;
         void operator=(const waveGauges&) = delete;

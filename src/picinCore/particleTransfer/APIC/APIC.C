@@ -31,7 +31,10 @@ Foam::particleTransfers::APIC::APIC
 )
 :
     particleTransfer(typeName, grid, dict)
-{}
+{
+    // No coefficients
+    checkCoeffs(wordList());
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //

@@ -39,6 +39,7 @@ Foam::particleTransfers::FLIP::FLIP
             << "FLIPCoeffs.ratio " << ratio_ << " out of range [0, 1]"
             << exit(FatalIOError);
     }
+    checkCoeffs(wordList({"ratio"}));
     Info<< "    FLIP ratio " << ratio_ << endl;
 }
 

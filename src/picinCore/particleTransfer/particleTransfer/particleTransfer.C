@@ -8,6 +8,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "particleTransfer.H"
+#include "dictionaryCheck.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -59,7 +60,28 @@ Foam::autoPtr<Foam::particleTransfer> Foam::particleTransfer::New
 }
 
 
+// * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::particleTransfer::keywords()
+{
+    const wordList types(dictionaryConstructorTablePtr_->sortedToc());
+    wordList keys(types.size() + 1);
+    keys[0] = "transfer";
+    forAll(types, i)
+    {
+        keys[i + 1] = types[i] + "Coeffs";
+    }
+    return keys;
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::particleTransfer::checkCoeffs(const UList<word>& known) const
+{
+    dictionaryCheck(coeffs_, known).warn();
+}
+
 
 void Foam::particleTransfer::gather
 (

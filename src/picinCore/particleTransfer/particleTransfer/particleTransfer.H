@@ -59,6 +59,10 @@ protected:
 
     // Protected Member Functions
 
+        //- Warn about the entries of coeffs_ not in known (each type
+        //  names those it reads)
+        void checkCoeffs(const UList<word>& known) const;
+
         //- Gather particle velocities (with the affine term when affine)
         void gather
         (
@@ -105,6 +109,13 @@ public:
         const uniformGrid& grid,
         const dictionary& dict
     );
+
+
+    // Static Functions
+
+        //- The entries of constant/picinProperties read here: transfer
+        //  and the <type>Coeffs of every transfer type
+        static wordList keywords();
 
 
     //- Destructor

@@ -33,6 +33,14 @@ static const scalar minReferenceWeight = 0.1;
 
 } // End namespace Foam
 
+// * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::freeSurface::keywords()
+{
+    return wordList({"thetaMin", "invertKernel"});
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::freeSurface::freeSurface(const uniformGrid& grid, const dictionary& dict)

@@ -22,7 +22,8 @@ Description
     Dictionary (constant/picinProperties):
     \verbatim
         cloudName           particles;  // lagrangian/<cloudName>
-        particlesPerCell    4;          // default 4 in 2D, 8 in 3D
+        particlesPerCell    4;          // default 4 in 2D, 8 in 3D (and
+                                        // at least 8 in 3D)
         jitter              0.5;        // random offset, fraction of the
                                         // sub-cell size (0: regular)
         seed                1234;       // random seed of the jitter
@@ -128,10 +129,29 @@ class picinParticles
 
 public:
 
+    // Static Data
+
+        //- Fewest particles per cell at seeding in 3D
+        static const label minPerCell3D;
+
+        //- Departure of the seeding field from [0, 1] taken as round-off
+        static const scalar alphaRoundOff;
+
+        //- Largest departure of the seeding field from [0, 1] accepted
+        //  (clipped, with a warning); more is refused
+        static const scalar alphaTolerance;
+
+
     // Constructors
 
         //- Construct from dictionary (no particles yet)
         picinParticles(const uniformGrid& grid, const dictionary& dict);
+
+
+    // Static Functions
+
+        //- The entries of constant/picinProperties read here
+        static wordList keywords();
 
 
     // Member Functions
@@ -169,7 +189,9 @@ public:
 
             //- Seed particlesPerCell per cell from a volume fraction:
             //  round(alpha N) particles per cell, the lowest sub-cells
-            //  first along g; velocity from U
+            //  first along g; velocity from U. alpha outside [0, 1] by
+            //  more than alphaRoundOff is clipped with a warning, by more
+            //  than alphaTolerance refused (FatalError)
             void seed
             (
                 const volScalarField& alpha,

@@ -10,6 +10,7 @@ License
 #include "picinSolver.H"
 #include "zeroGradientFvPatchFields.H"
 #include "cloud.H"
+#include "dictionaryCheck.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -17,6 +18,16 @@ namespace Foam
 {
     defineTypeNameAndDebug(picinSolver, 0);
 }
+
+// Two orders of magnitude above any speed the case can produce (free fall
+// from far above the domain, the paddle, the initial flow): only a solution
+// that has blown up gets there
+const Foam::scalar Foam::picinSolver::runawayFactor = 100;
+
+// A particle that crosses more than a cell per step skips the cells between:
+// the transfers and the surface lose it (the damBreak tutorial at a fixed
+// deltaT 0.02, Courant 25, lost 46% of its water)
+const Foam::scalar Foam::picinSolver::maxFixedCourant = 1;
 
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -297,6 +308,9 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     solidsChanged_(true),
     CoMax_(0),
     CoMean_(0),
+    initialSpeed_(0),
+    velocityScaleReported_(false),
+    courantWarned_(false),
     cost_(0.0),
     nSteps_(0),
     particleSteps_(0)
@@ -362,7 +376,20 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
         << "Liquid: rho " << rho_ << ", nu " << nu_ << "; gravity " << g_
         << endl;
 
+    // Misspelt entries would be ignored and their defaults used
+    dictionaryCheck check(*this, keywords());
+    check.add(picinParticles::keywords());
+    check.add(freeSurface::keywords());
+    check.add(particleTransfer::keywords());
+    check.warn();
+
     initParticles();
+
+    forAll(particles_.u(), i)
+    {
+        initialSpeed_ = max(initialSpeed_, mag(particles_.u()[i]));
+    }
+    reduce(initialSpeed_, maxOp<scalar>());
 }
 
 
@@ -378,6 +405,17 @@ Foam::picinSolver::~picinSolver()
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::picinSolver::keywords()
+{
+    return wordList
+    ({
+        "phase", "extrapolationLayers", "densityCorrection",
+        "densityCarryVelocity", "writeParticleFraction", "centredKick",
+        "advection"
+    });
+}
+
 
 Foam::picinSolver& Foam::picinSolver::New
 (
@@ -413,6 +451,26 @@ void Foam::picinSolver::removeModel(picinModel& model)
 }
 
 
+Foam::scalar Foam::picinSolver::freeFallSpeed() const
+{
+    // Gravity-driven flow in this box cannot go faster than free fall
+    // across it
+    const vector L(cmptMultiply(vector(grid_.globalN()), grid_.spacing()));
+    return sqrt(2*mag(g_)*mag(L));
+}
+
+
+Foam::scalar Foam::picinSolver::velocityScale() const
+{
+    scalar u = max(initialSpeed_, freeFallSpeed());
+    forAll(models_, i)
+    {
+        u = max(u, models_[i]->velocityScale());
+    }
+    return u;
+}
+
+
 void Foam::picinSolver::setDeltaT()
 {
     Time& runTime = const_cast<Time&>(mesh_.time());
@@ -424,17 +482,33 @@ void Foam::picinSolver::setDeltaT()
         particles_.checkFinite("the last time step");
     }
 
-    // Gravity-driven flow in this box cannot go faster than free fall from
-    // far above it: anything beyond is a runaway solution
-    const vector L(cmptMultiply(vector(grid_.globalN()), grid_.spacing()));
-    const scalar uLimit = 100*sqrt(2*mag(g_)*mag(L)) + SMALL;
+    // Nothing in the case moves the water faster than its velocity scale:
+    // far beyond it is a runaway solution
+    const scalar uScale = velocityScale();
+    const scalar uLimit = runawayFactor*uScale + SMALL;
+    if (!velocityScaleReported_)
+    {
+        Info<< "Velocity scale " << uScale << " m/s (initial particle"
+            << " speed " << initialSpeed_ << ", free fall "
+            << freeFallSpeed();
+        forAll(models_, i)
+        {
+            Info<< ", " << models_[i]->modelName() << " "
+                << models_[i]->velocityScale();
+        }
+        Info<< "): a particle faster than " << uLimit
+            << " m/s is a runaway" << endl;
+        velocityScaleReported_ = true;
+    }
     const scalar uMax = rateMax*cmptMax(grid_.spacing());
     if (uMax > uLimit)
     {
         FatalErrorInFunction
             << "Runaway solution at time " << runTime.timeName()
             << ": particle velocity " << uMax << " m/s exceeds " << uLimit
-            << " m/s (100 x free fall across the domain)" << nl
+            << " m/s (" << runawayFactor << " x the velocity scale " << uScale
+            << " m/s of the case: initial particle speed, free fall across"
+            << " the domain, paddles)" << nl
             << "    Reduce maxCo or maxDeltaT in system/controlDict"
             << exit(FatalError);
     }
@@ -444,6 +518,20 @@ void Foam::picinSolver::setDeltaT()
     CoMean_ = rateMean*dt0;
 
     Info<< "Courant Number mean: " << CoMean_ << " max: " << CoMax_ << endl;
+
+    if (!adjustTimeStep_ && CoMax_ > maxFixedCourant && !courantWarned_)
+    {
+        IOWarningInFunction(runTime.controlDict())
+            << "adjustTimeStep no with deltaT " << dt0 << ": the particle"
+            << " Courant number is " << CoMax_ << " at time "
+            << runTime.timeName() << ", above " << maxFixedCourant
+            << " (particles cross more than a cell per step; water is lost)"
+            << nl << "    Set adjustTimeStep yes (maxCo " << maxCo_ << ")"
+            << " or a deltaT that keeps it below " << maxFixedCourant
+            << " in the fastest flow (now deltaT " << dt0*maxCo_/CoMax_
+            << " for Courant " << maxCo_ << "). Warned once." << endl;
+        courantWarned_ = true;
+    }
 
     if (debug)
     {

@@ -33,13 +33,17 @@ Description
     mesh, so function objects find it with
     mesh.lookupObject<picinSolver>("picinProperties").
 
-    constant/picinProperties (all entries optional):
+    constant/picinProperties (all entries optional; an entry that nothing
+    reads is warned about, with the nearest known entry):
     \verbatim
         transfer            FLIP;       // FLIP or APIC
         FLIPCoeffs          { ratio 0.97; }
         advection           RK2;        // RK2 or RK3
         particlesPerCell    4;          // 4 in 2D, 8 in 3D by default
+                                        // (at least 8 in 3D)
         jitter              0.5;
+        seed                1234;       // random seed of the jitter
+        reseed              false;      // refill/thin particles per cell
         minParticlesPerCell 2;
         maxParticlesPerCell 16;
         extrapolationLayers 4;
@@ -49,6 +53,9 @@ Description
         writeParticleFraction false;    // write the unclipped particle
                                         // volume fraction particleFraction
         thetaMin            0.01;       // smallest ghost-fluid fraction
+        invertKernel        true;       // level set from the kernel's
+                                        // plane response
+        centredKick         true;       // forces over the mean of two steps
         phase               water;      // seeds from 0/alpha.water
         cloudName           particles;
     \endverbatim
@@ -211,6 +218,15 @@ private:
         scalar CoMax_;
         scalar CoMean_;
 
+        //- Largest particle speed at the start of the run
+        scalar initialSpeed_;
+
+        //- Has the velocity scale been reported?
+        bool velocityScaleReported_;
+
+        //- Has a fixed time step above maxFixedCourant been warned about?
+        bool courantWarned_;
+
         //- Cost per phase (s) and steps
         FixedList<double, NPHASES> cost_;
         label nSteps_;
@@ -232,12 +248,26 @@ private:
         //- Write the cells' fluid fraction (field fluidFraction)
         void writeFluidFraction() const;
 
+        //- Free fall across the domain (0 without gravity)
+        scalar freeFallSpeed() const;
+
         //- Timing
         void startClock() { tick_ = std::chrono::steady_clock::now(); }
         void stopClock(const phase ph);
 
 
 public:
+
+    // Static Data
+
+        //- A particle faster than this multiple of the velocity scale is
+        //  a runaway solution
+        static const scalar runawayFactor;
+
+        //- Largest particle Courant number of a fixed time step
+        //  (adjustTimeStep no) that passes without a warning
+        static const scalar maxFixedCourant;
+
 
     //- Runtime type information
     TypeName("picinSolver");
@@ -259,6 +289,10 @@ public:
 
             const fvMesh& mesh() const { return mesh_; }
             const uniformGrid& grid() const { return grid_; }
+
+            //- The entries of constant/picinProperties read here (the
+            //  other classes reading it declare theirs)
+            static wordList keywords();
 
             //- The picinSolver of a mesh; FatalIOError naming dict when
             //  the case is not run by picinFoam
@@ -297,7 +331,14 @@ public:
 
         // Time step
 
-            //- Courant number of the particles and the new deltaT
+            //- Velocity scale of the case (m/s): the largest of the initial
+            //  particle speed, free fall across the domain (when there is
+            //  gravity) and the models' velocityScale()
+            scalar velocityScale() const;
+
+            //- Courant number of the particles and the new deltaT; a
+            //  particle faster than runawayFactor x velocityScale() stops
+            //  the run
             void setDeltaT();
 
 

@@ -8,6 +8,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "solidShape.H"
+#include "dictionaryCheck.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -50,7 +51,14 @@ Foam::autoPtr<Foam::solidShape> Foam::solidShape::New
             << exit(FatalIOError);
     }
 
-    return autoPtr<solidShape>(cstrIter()(name, dict, grid));
+    autoPtr<solidShape> shape(cstrIter()(name, dict, grid));
+
+    // A misspelt optional entry would silently take its default
+    dictionaryCheck check(dict, wordList({"type"}));
+    check.add(shape->keywords());
+    check.warn();
+
+    return shape;
 }
 
 

@@ -144,6 +144,9 @@ public:
 
         const word& name() const { return name_; }
 
+        //- The entries this type reads (besides type)
+        virtual wordList keywords() const = 0;
+
         //- Displacement from the reference placement
         const vector& offset() const { return offset_; }
 

@@ -88,6 +88,14 @@ public:
 
     //- Destructor
     virtual ~box() = default;
+
+
+    // Member Functions
+
+        virtual wordList keywords() const
+        {
+            return wordList({"min", "max"});
+        }
 };
 
 

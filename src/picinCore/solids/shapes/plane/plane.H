@@ -108,6 +108,14 @@ public:
 
     // Member Functions
 
+        virtual wordList keywords() const
+        {
+            return wordList({"axis", "position", "side"});
+        }
+
+
+    // Member Functions
+
         direction axis() const { return axis_; }
 
         //- Plane position in the current placement

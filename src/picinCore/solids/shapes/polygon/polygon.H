@@ -75,6 +75,14 @@ public:
 
     //- Destructor
     virtual ~polygon() = default;
+
+
+    // Member Functions
+
+        virtual wordList keywords() const
+        {
+            return wordList({"points", "axis"});
+        }
 };
 
 

@@ -129,6 +129,14 @@ public:
 
     //- Destructor
     virtual ~triSurfaceShape() = default;
+
+
+    // Member Functions
+
+        virtual wordList keywords() const
+        {
+            return wordList({"file", "resolution"});
+        }
 };
 
 

@@ -1,0 +1,173 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Beji & Battjes (1993) submerged bar, case A: picinFoam (and its
+interFoam twin) against the measured surface elevation at gauges 4-11.
+
+    submergedBar.py --pic CASE [--inter CASE] [--data DIR] [--plot PNG]
+                    [--wall-pic S] [--wall-inter S]
+
+For each solver and gauge: the RMSE of the surface elevation over the
+measured window (t = 33-39 s) as a fraction of H = 0.02 m, and the
+amplitudes of the first three harmonics (least-squares fit at w, 2w, 3w
+over the same window) against those of the data. The experiment's time
+origin is not the paddle start: each solver's series is shifted in time by
+the one lag (within half a period) that best aligns its gauge 4 with the
+measured gauge 4, as is customary (e.g. Basilisk's bar test); the lag is
+printed.
+
+The interFoam twin's gauges are the water volume of one column of cells
+right of each gauge x (system/gauges): eta = V/(dx dy) - (h - bed).
+"""
+
+import argparse
+import os
+import sys
+
+import numpy as np
+
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, here)
+from waveAnalysis import read_gauges  # noqa: E402
+
+H = 0.02
+T = 2.02
+OMEGA = 2 * np.pi / T
+DEPTH = 0.4
+GAUGE_X = [2.0, 4.0, 5.2, 10.5, 12.5, 13.5, 14.5, 15.7, 17.3, 19.0, 21.0]
+MEASURED = range(4, 12)           # gauges with data (1-based)
+COLUMN = 0.02                     # interFoam gauge column width and depth (m)
+
+
+def bed(x):
+    """Bar height above the flume floor."""
+    x = np.asarray(x, dtype=float)
+    return np.where(x < 6, 0.0,
+           np.where(x < 12, 0.3 * (x - 6) / 6,
+           np.where(x < 14, 0.3,
+           np.where(x < 17, 0.3 * (17 - x) / 3, 0.0))))
+
+
+def read_data(folder):
+    out = {}
+    for n in MEASURED:
+        d = np.loadtxt(os.path.join(folder, "gauge-%d.dat" % n))
+        out[n] = (d[:, 0], d[:, 1] / 100.0)
+    return out
+
+
+def read_pic(case):
+    t, eta, meta = read_gauges(case, return_meta=True)
+    return t, {n: eta[:, n - 1] for n in range(1, 12)}
+
+
+def read_inter(case):
+    series = {}
+    t = None
+    for n in range(1, 12):
+        base = os.path.join(case, "postProcessing", "gauge%d" % n)
+        rows = []
+        for tdir in sorted(os.listdir(base), key=float):
+            path = os.path.join(base, tdir, "volFieldValue.dat")
+            rows.append(np.loadtxt(path, comments="#"))
+        d = np.vstack(rows)
+        d = d[np.unique(d[:, 0], return_index=True)[1]]
+        xc = GAUGE_X[n - 1] + 0.5 * COLUMN
+        eta = d[:, 1] / (COLUMN * COLUMN) - (DEPTH - bed(xc))
+        if t is None:
+            t = d[:, 0]
+        series[n] = np.interp(t, d[:, 0], eta)
+    return t, series
+
+
+def harmonics(t, eta, nharm=3):
+    cols = [np.ones_like(t)]
+    for k in range(1, nharm + 1):
+        cols += [np.cos(k * OMEGA * t), np.sin(k * OMEGA * t)]
+    c, *_ = np.linalg.lstsq(np.array(cols).T, eta, rcond=None)
+    return [np.hypot(c[2 * k - 1], c[2 * k]) for k in range(1, nharm + 1)]
+
+
+def best_lag(t, eta, td, ed):
+    lags = np.linspace(-T / 2, T / 2, 2021)
+    err = [np.sqrt(np.mean((np.interp(td + s, t, eta) - ed) ** 2)) for s in lags]
+    return lags[int(np.argmin(err))]
+
+
+def compare(name, t, series, data):
+    td4, ed4 = data[4]
+    lag = best_lag(t, series[4], td4, ed4)
+    rows = []
+    for n in MEASURED:
+        td, ed = data[n]
+        num = np.interp(td + lag, t, series[n])
+        rmse = np.sqrt(np.mean((num - ed) ** 2)) / H
+        hd = harmonics(td, ed)
+        hn = harmonics(td, num)
+        rows.append((n, rmse, hn, hd))
+    return lag, rows
+
+
+def report(name, lag, rows, wall):
+    print("# %s: time lag %.3f s (aligns gauge 4)%s" % (
+        name, lag, "" if wall is None else "; wall time %.0f s" % wall))
+    print("# gauge  x(m)  RMSE/H   A1/A1data A2/A2data A3/A3data   A1data A2data A3data (m)")
+    for n, rmse, hn, hd in rows:
+        print("%s %2d %5.1f  %6.3f   %8.3f %9.3f %9.3f   %.4f %.4f %.4f" % (
+            name, n, GAUGE_X[n - 1], rmse, hn[0] / hd[0], hn[1] / hd[1], hn[2] / hd[2],
+            hd[0], hd[1], hd[2]))
+    r = np.array([x[1] for x in rows[:5]])
+    a1 = np.array([x[2][0] / x[3][0] for x in rows])
+    print("%s summary: RMSE/H at gauges 4-8 max %.3f (target 0.15); "
+          "first harmonic within %.1f%% of the data at every gauge (target 10%%)"
+          % (name, r.max(), 100 * np.abs(a1 - 1).max()))
+
+
+def plot(path, data, runs):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(4, 2, figsize=(11, 10), sharex=True)
+    for ax, n in zip(axes.T.flat, MEASURED):
+        td, ed = data[n]
+        ax.plot(td, 100 * ed, "ko", ms=3, label="Beji & Battjes (1993)")
+        for (name, t, series, lag), style in zip(runs, ("C0-", "C3--")):
+            m = (t >= td[0] + lag - 0.5) & (t <= td[-1] + lag + 0.5)
+            ax.plot(t[m] - lag, 100 * series[n][m], style, lw=1.2, label=name)
+        ax.set_title("gauge %d, x = %.1f m" % (n, GAUGE_X[n - 1]), fontsize=9)
+        ax.set_ylabel("eta (cm)")
+        ax.set_xlim(td[0], td[-1])
+    axes[-1, 0].set_xlabel("t (s)")
+    axes[-1, 1].set_xlabel("t (s)")
+    axes[0, 0].legend(fontsize=8, loc="upper right")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--pic", required=True)
+    ap.add_argument("--inter")
+    ap.add_argument("--data", default=os.path.join(here, "..", "..", "..", "shared", "cases",
+                                                   "data", "beji-battjes"))
+    ap.add_argument("--plot")
+    ap.add_argument("--wall-pic", type=float)
+    ap.add_argument("--wall-inter", type=float)
+    a = ap.parse_args()
+
+    data = read_data(a.data)
+    runs = []
+    t, s = read_pic(a.pic)
+    lag, rows = compare("picinFoam", t, s, data)
+    report("picinFoam", lag, rows, a.wall_pic)
+    runs.append(("picinFoam", t, s, lag))
+    if a.inter:
+        t, s = read_inter(a.inter)
+        lag, rows = compare("interFoam", t, s, data)
+        report("interFoam", lag, rows, a.wall_inter)
+        runs.append(("interFoam", t, s, lag))
+    if a.plot:
+        plot(a.plot, data, runs)
+
+
+if __name__ == "__main__":
+    main()

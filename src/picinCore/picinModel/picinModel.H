@@ -30,6 +30,7 @@ SourceFiles
 #include "word.H"
 #include "scalar.H"
 #include "scalarField.H"
+#include "dictionary.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -52,11 +53,41 @@ class picinModel
         friend class picinSolver;
 
 
+protected:
+
+    // Protected Data
+
+        //- The model acts in [timeStart, timeEnd] (function object entries
+        //  timeStart and timeEnd)
+        scalar timeStart_;
+        scalar timeEnd_;
+
+
+    // Protected Member Functions
+
+        //- Read timeStart and timeEnd of a function object's dictionary.
+        //  The model acts inside every step of that window, so
+        //  executeControl and executeInterval (other than every time step)
+        //  are refused, naming dict; with allowWindow false timeStart and
+        //  timeEnd are refused too, with the reason given
+        void readActiveWindow
+        (
+            const dictionary& dict,
+            const bool allowWindow = true,
+            const string& why = string()
+        );
+
+
 public:
 
     // Constructors
 
-        picinModel() : solver_(nullptr) {}
+        picinModel()
+        :
+            solver_(nullptr),
+            timeStart_(-GREAT),
+            timeEnd_(GREAT)
+        {}
 
         picinModel(const picinModel&) = delete;
         void operator=(const picinModel&) = delete;
@@ -73,6 +104,12 @@ public:
 
         //- The solver this model acts in (null once the solver is gone)
         picinSolver* solver() const { return solver_; }
+
+        //- Does the model act at time t?
+        bool active(const scalar t) const
+        {
+            return t >= timeStart_ && t <= timeEnd_;
+        }
 
 
     // Member Functions

@@ -283,6 +283,17 @@ bool Foam::functionObjects::pistonWaveMaker::read(const dictionary& dict)
     check.add(keywords());
     check.warn();
 
+    // The paddle is a solid in every step: switched off by timeEnd it would
+    // leave the flume with no wall where it stood
+    readActiveWindow
+    (
+        dict,
+        false,
+        "the paddle is a solid in every time step. Its motion starts at"
+        " startTime and, with ramp periods and nWaves, stops after the last"
+        " wave"
+    );
+
     const uniformGrid& grid = picin_.grid();
     const vector& g = picin_.g();
 

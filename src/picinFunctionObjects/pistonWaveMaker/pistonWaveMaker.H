@@ -63,6 +63,10 @@ Usage
     }
     \endverbatim
 
+    The paddle is a solid in every time step: timeStart, timeEnd,
+    executeControl and executeInterval are refused (startTime and the ramp
+    say when it moves).
+
 SourceFiles
     pistonWaveMaker.C
 

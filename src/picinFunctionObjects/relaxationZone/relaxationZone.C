@@ -106,6 +106,9 @@ bool Foam::functionObjects::relaxationZone::read(const dictionary& dict)
     check.add(keywords());
     check.warn();
 
+    // timeStart and timeEnd gate the relaxation as for any function object
+    readActiveWindow(dict);
+
     const uniformGrid& grid = picin_.grid();
     axis_ = uniformGrid::readAxis(dict, "axis");
     const char* axisName = vector::componentNames[axis_];
@@ -198,7 +201,7 @@ bool Foam::functionObjects::relaxationZone::picWeight
     scalarField& w
 ) const
 {
-    if (!PIC_)
+    if (!PIC_ || !active(time_.value()))
     {
         return false;
     }
@@ -218,6 +221,10 @@ bool Foam::functionObjects::relaxationZone::picWeight
 
 void Foam::functionObjects::relaxationZone::endStep(picinSolver& solver)
 {
+    if (!active(time_.value()))
+    {
+        return;
+    }
     picinParticles& p = solver.particles();
     const DynamicList<point>& x = p.x();
     DynamicList<vector>& u = p.u();

@@ -47,8 +47,13 @@ Usage
         // relaxationTime 0.2;      // s: relaxation 1 - exp(-R dt/tau) per
                                     // step (default: R per step, eq. 9)
         // box          (0 0 -1) (45 3 1);   // limit the zone across
+        // timeStart    0;          // relax only over [timeStart, timeEnd]
+        // timeEnd      100;
     }
     \endverbatim
+
+    The zone acts inside every time step: executeControl and
+    executeInterval (other than every step) are refused.
 
 SourceFiles
     relaxationZone.C

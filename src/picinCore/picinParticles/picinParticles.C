@@ -35,6 +35,7 @@ Foam::picinParticles::picinParticles
     reseed_(dict.getOrDefault<bool>("reseed", false)),
     rnd_(dict.getOrDefault<label>("seed", 1234)),
     affine_(false),
+    nextId_(0),
     nClamped_(0),
     nAdded_(0),
     nRemoved_(0)
@@ -153,6 +154,8 @@ void Foam::picinParticles::seed
     u_.clear();
     C_.clear();
     cell_.clear();
+    id_.clear();
+    nextId_ = 0;
 
     const scalarField& a = alpha.primitiveField();
     forAll(a, celli)
@@ -258,6 +261,7 @@ void Foam::picinParticles::sortByCell()
     xTmp_.setSize(n);
     uTmp_.setSize(n);
     cellTmp_.setSize(n);
+    idTmp_.setSize(n);
     if (affine_) CTmp_.setSize(n);
 
     // Scatter using a running insertion point per cell (reuse count_)
@@ -272,11 +276,13 @@ void Foam::picinParticles::sortByCell()
         xTmp_[j] = x_[i];
         uTmp_[j] = u_[i];
         cellTmp_[j] = cell_[i];
+        idTmp_[j] = id_[i];
         if (affine_) CTmp_[j] = C_[i];
     }
     x_.swap(xTmp_);
     u_.swap(uTmp_);
     cell_.swap(cellTmp_);
+    id_.swap(idTmp_);
     if (affine_) C_.swap(CTmp_);
 
     forAll(count_, c)
@@ -369,6 +375,7 @@ void Foam::picinParticles::remove(const List<bool>& mask)
             x_[j] = x_[i];
             u_[j] = u_[i];
             cell_[j] = cell_[i];
+            id_[j] = id_[i];
             if (affine_) C_[j] = C_[i];
         }
         ++j;
@@ -376,6 +383,7 @@ void Foam::picinParticles::remove(const List<bool>& mask)
     x_.setSize(j);
     u_.setSize(j);
     cell_.setSize(j);
+    id_.setSize(j);
     if (affine_) C_.setSize(j);
 }
 

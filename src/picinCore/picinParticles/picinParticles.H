@@ -12,8 +12,16 @@ Class
 Description
     The fluid particles of the full-particle PIC method, stored as
     structure-of-arrays (position, velocity, optional affine matrix, the
-    structured index of the containing cell) and kept sorted by cell for
-    cache-friendly transfers. O(1) relocation through the uniformGrid.
+    structured index of the containing cell, a persistent id) and kept
+    sorted by cell for cache-friendly transfers. O(1) relocation through
+    the uniformGrid.
+
+    Each particle keeps its id for life (seeded, advected, sorted, written
+    and read back on restart): it is written as OpenFOAM's origId, so
+    ParaView's Temporal Particles To Pathlines follows it. A new particle
+    (reseeding) takes the next id never used; ids of removed particles are
+    not reused. The next id is OpenFOAM's particleCount of the cloud
+    (uniform/lagrangian/<cloudName>/cloudProperties).
 
     I/O goes through an OpenFOAM passiveParticleCloud built at write time,
     so lagrangian/<cloudName>/ holds the files ParaView, decomposePar and
@@ -99,6 +107,12 @@ class picinParticles
         //- Structured cell index of each particle
         DynamicList<label> cell_;
 
+        //- Persistent id of each particle (written as origId)
+        DynamicList<label> id_;
+
+        //- The id the next new particle takes (larger than any id given)
+        label nextId_;
+
         //- Number of particles per structured cell (after sort)
         labelList count_;
 
@@ -110,6 +124,7 @@ class picinParticles
         DynamicList<vector> uTmp_;
         DynamicList<tensor> CTmp_;
         DynamicList<label> cellTmp_;
+        DynamicList<label> idTmp_;
 
         //- Particles put back into the domain in the last advection
         label nClamped_;
@@ -149,6 +164,8 @@ public:
             DynamicList<tensor>& C() { return C_; }
             const DynamicList<tensor>& C() const { return C_; }
             const DynamicList<label>& cell() const { return cell_; }
+            const DynamicList<label>& id() const { return id_; }
+            label nextId() const { return nextId_; }
 
             //- Carry affine matrices (APIC)
             void setAffine(const bool on);
@@ -220,7 +237,7 @@ public:
             //- Remove particles where mask is true
             void remove(const List<bool>& mask);
 
-            //- Append a particle
+            //- Append a particle; it takes the next new id
             inline void append(const point& x, const vector& u);
 
             //- Move particle i to x (e.g. pushed by a solid) and relocate it
@@ -320,6 +337,7 @@ inline void picinParticles::append(const point& x, const vector& u)
     point xx(x);
     cell_.append(locate(xx, x));
     x_.last() = xx;
+    id_.append(nextId_++);
 }
 
 

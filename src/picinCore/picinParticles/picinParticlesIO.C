@@ -39,14 +39,22 @@ bool Foam::picinParticles::read()
     u_.clear();
     C_.clear();
     cell_.clear();
+    id_.clear();
     x_.reserve(cloud.size());
 
+    // Each particle takes back its id (origId); the next new id continues
+    // the cloud's particleCount (read with the cloud), so that no id of a
+    // particle removed before the restart comes back
+    label maxId = -1;
     label i = 0;
     forAllConstIters(cloud, iter)
     {
         append(iter().position(), hasU && i < U.size() ? U[i] : vector::zero);
+        id_.last() = iter().origId();
+        maxId = max(maxId, id_.last());
         ++i;
     }
+    nextId_ = max(maxId + 1, passiveParticle::particleCount_);
 
     if (affine_)
     {
@@ -78,9 +86,14 @@ void Foam::picinParticles::write() const
     forAll(x_, i)
     {
         const label celli = grid_.cellLabel(cell_[i]);
-        cloud.addParticle(new passiveParticle(mesh, x_[i], celli));
+        passiveParticle* pPtr = new passiveParticle(mesh, x_[i], celli);
+        pPtr->origId() = id_[i];
+        cloud.addParticle(pPtr);
     }
 
+    // The cloud's particleCount (written to uniform/lagrangian/<cloudName>)
+    // is the next new id
+    passiveParticle::particleCount_ = nextId_;
     cloud.write();
 
     IOField<vector> U

@@ -1,0 +1,226 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Checks of what ParaView and interFoam users expect of picinFoam's output;
+prints PASS:/FAIL: lines.
+
+    checks.py ids CASE [--maxCo 0.5]
+    checks.py idsRestart FULL_CASE RESTARTED_CASE TIME
+    checks.py idsReseed CASE
+"""
+
+import argparse
+import os
+import re
+import sys
+
+import numpy as np
+
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(here, "..", "..", "..", "validation", "scripts"))
+from foamCase import FoamCase, read_foam_file, _strip_header  # noqa: E402
+
+nFail = 0
+
+# Displacement by the density correction per step, cells (see ids)
+densityAllowance = 0.05
+
+
+def check(name, ok, detail):
+    global nFail
+    print("%s: %s %s" % ("PASS" if ok else "FAIL", name, detail))
+    if not ok:
+        nFail += 1
+
+
+def cloud_dir(case, tname, cloud="particles"):
+    return os.path.join(case.path, tname, "lagrangian", cloud)
+
+
+def read_positions(case, tname, cloud="particles"):
+    text = read_foam_file(os.path.join(cloud_dir(case, tname, cloud), "positions"))
+    pts = re.findall(r"\(\s*([-+\d.eE]+)\s+([-+\d.eE]+)\s+([-+\d.eE]+)\s*\)"
+                     r"\s+-?\d+", text)
+    return np.array(pts, dtype=float)
+
+
+def read_labels(path):
+    text = _strip_header(read_foam_file(path))
+    m = re.search(r"(\d+)\s*\(", text)
+    if m:
+        n = int(m.group(1))
+        vals = np.array(text[m.end():text.index(")", m.end())].split(),
+                        dtype=np.int64)
+        if len(vals) != n:
+            raise ValueError("%s: size %d, read %d" % (path, n, len(vals)))
+        return vals
+    m = re.search(r"(\d+)\s*\{\s*(-?\d+)\s*\}", text)
+    return np.full(int(m.group(1)), int(m.group(2)), dtype=np.int64)
+
+
+def read_ids(case, tname, cloud="particles"):
+    return read_labels(os.path.join(cloud_dir(case, tname, cloud), "origId"))
+
+
+def particle_count(case, tname, cloud="particles"):
+    """The cloud's particleCount (next new id) of a write time."""
+    text = read_foam_file(os.path.join(case.path, tname, "uniform", "lagrangian",
+                                       cloud, "cloudProperties"))
+    return int(re.search(r"particleCount\s+(\d+)\s*;", text).group(1))
+
+
+def cloud_times(case):
+    return [(t, n) for t, n in case.times()
+            if os.path.isfile(os.path.join(cloud_dir(case, n), "origId"))]
+
+
+def log_steps(path):
+    """Simulated times of the steps of a log."""
+    return np.array([float(v) for v in
+                     re.findall(r"^Time = (\S+)", open(path).read(), re.M)])
+
+
+def cell_size(case):
+    lo, hi = case.cell_bounds
+    return (hi - lo).max(axis=0)
+
+
+def ids(args):
+    case = FoamCase(args.case)
+    times = cloud_times(case)
+    if len(times) < 2:
+        check("ids.times", False, "fewer than two write times with a cloud")
+        return
+    (t1, n1), (t2, n2) = times[0], times[1]
+    i1, i2 = read_ids(case, n1), read_ids(case, n2)
+    check("ids.unique", len(np.unique(i1)) == len(i1) and len(np.unique(i2)) == len(i2),
+          "%d and %d ids at t = %g and %g, each id once" % (len(i1), len(i2), t1, t2))
+    same = np.array_equal(np.sort(i1), np.sort(i2))
+    check("ids.sameSet", same,
+          "ids at t = %g: %d..%d, at t = %g: %d..%d (no reseeding: the same set)"
+          % (t1, i1.min(), i1.max(), t2, i2.min(), i2.max()))
+    if not same:
+        return
+
+    # Between two writes a particle moves at most maxCo cells per step (the
+    # Courant control) plus its displacement by the density correction,
+    # which relaxes a fraction densityCorrection (0.05) of the density error
+    # per step: allow maxCo + 0.05 cells per step. Measured on this run:
+    # at most 0.506 cells per step over all pairs of writes; a renumbered
+    # cloud moves ids by the size of the water column (70 cells)
+    steps = log_steps(os.path.join(case.path, "log.picinFoam"))
+    h = cell_size(case)
+    h = np.where(h > 0, h, 1)
+    worst = (0.0, 0.0, 0, 0.0, 0.0)
+    sameAll = True
+    for (ta, na), (tb, nb) in zip(times[:-1], times[1:]):
+        ia, ib = read_ids(case, na), read_ids(case, nb)
+        if not np.array_equal(np.sort(ia), np.sort(ib)):
+            sameAll = False
+            break
+        nSteps = int(np.sum((steps > ta + 1e-12) & (steps <= tb + 1e-12)))
+        xa, xb = read_positions(case, na), read_positions(case, nb)
+        d = (np.abs(xb[np.argsort(ib)] - xa[np.argsort(ia)]) / h).max()
+        if d / max(nSteps, 1) > worst[0]:
+            worst = (d / max(nSteps, 1), d, nSteps, ta, tb)
+    check("ids.sameSetAll", sameAll,
+          "the same %d ids at all %d write times" % (len(i1), len(times)))
+    limit = args.maxCo + densityAllowance
+    check("ids.continuous", sameAll and worst[0] < limit,
+          "largest move of one id between writes: %.2f cells in %d steps"
+          " (t = %g to %g), %.3f cells per step (limit maxCo + %g = %g)"
+          % (worst[1], worst[2], worst[3], worst[4], worst[0], densityAllowance, limit))
+
+
+def idsRestart(args):
+    full = FoamCase(args.full)
+    rest = FoamCase(args.restarted)
+    tr = rest._time_name(args.time)
+    ir = read_ids(rest, tr)
+    start = [n for t, n in cloud_times(rest) if t < args.time - 1e-12][-1]
+    i0 = read_ids(rest, start)
+    check("ids.restart", np.array_equal(np.sort(ir), np.sort(i0)),
+          "restarted from t = %s: %d ids at t = %s, the same set as the %d read"
+          % (start, len(ir), tr, len(i0)))
+    tf = full._time_name(args.time)
+    xf, xr = read_positions(full, tf), read_positions(rest, tr)
+    iff = read_ids(full, tf)
+    h = cell_size(full)
+    if np.array_equal(np.sort(iff), np.sort(ir)):
+        d = np.abs(xf[np.argsort(iff)] - xr[np.argsort(ir)]) / np.where(h > 0, h, 1)
+        # The restarted run solves from a zero initial pressure guess: it
+        # departs from the continuous run by the linear solvers' tolerance
+        # only; one cell is far above that and far below a renumbering
+        check("ids.restartSamePaths", np.median(d.max(axis=1)) < 1.0,
+              "same id, continuous against restarted at t = %s: median move"
+              " %.3g cells, largest %.3g" % (tr, np.median(d.max(axis=1)), d.max()))
+    else:
+        check("ids.restartSamePaths", False,
+              "continuous and restarted runs hold different ids at t = %s" % tr)
+    pc = particle_count(rest, tr)
+    check("ids.restartNextId", pc > ir.max(),
+          "particleCount %d written at t = %s above every id (largest %d)"
+          % (pc, tr, ir.max()))
+
+
+def idsReseed(args):
+    case = FoamCase(args.case)
+    times = cloud_times(case)
+    seen = set()
+    gone = set()
+    ok = True
+    detail = []
+    nNew = 0
+    nGone = 0
+    prev = None
+    for t, n in times:
+        i = read_ids(case, n)
+        s = set(i.tolist())
+        if len(s) != len(i):
+            ok = False
+            detail.append("t = %s: duplicate ids" % n)
+        if prev is not None:
+            new = s - prev[1]
+            nNew += len(new)
+            if new and min(new) < prev[2]:
+                ok = False
+                detail.append("t = %s: new id %d below the particleCount %d of t = %s"
+                              % (n, min(new), prev[2], prev[0]))
+            back = s & gone
+            if back:
+                ok = False
+                detail.append("t = %s: %d removed ids back" % (n, len(back)))
+            removed = prev[1] - s
+            nGone += len(removed)
+            gone |= removed
+        seen |= s
+        prev = (n, s, particle_count(case, n))
+    added = sum(int(a) for a in re.findall(r"reseeded: \+(\d+)",
+                                           open(os.path.join(case.path, "log.picinFoam")).read()))
+    check("ids.reseed", ok and added > 0 and nNew > 0,
+          "%d particles added by reseeding (log), %d new and %d removed ids"
+          " seen over %d writes: new ids above every id given before, none"
+          " reused%s" % (added, nNew, nGone, len(times),
+                         ("; " + "; ".join(detail[:3])) if detail else ""))
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    p = sub.add_parser("ids"); p.add_argument("case")
+    p.add_argument("--maxCo", type=float, default=0.5)
+    p.set_defaults(func=ids)
+    p = sub.add_parser("idsRestart"); p.add_argument("full"); p.add_argument("restarted")
+    p.add_argument("time", type=float)
+    p.set_defaults(func=idsRestart)
+    p = sub.add_parser("idsReseed"); p.add_argument("case")
+    p.set_defaults(func=idsReseed)
+    args = ap.parse_args()
+    try:
+        args.func(args)
+    except Exception as e:  # a check that cannot run has failed
+        check(args.cmd + ".error", False, "%s: %s" % (type(e).__name__, e))
+    return 1 if nFail else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

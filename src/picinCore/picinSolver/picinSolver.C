@@ -96,6 +96,67 @@ void Foam::picinSolver::readTransport()
         FatalIOErrorInFunction(dict)
             << "rho " << rho_ << " must be positive" << exit(FatalIOError);
     }
+
+    // interFoam cases: the other phase is the air; its density enters
+    // p_rgh's mixture density only (the particles carry the liquid)
+    rhoAir_ = 0;
+    if (transport.found("phases"))
+    {
+        const wordList phases(transport.get<wordList>("phases"));
+        for (const word& ph : phases)
+        {
+            if (ph != phaseName_ && transport.isDict(ph))
+            {
+                const dictionary& air = transport.subDict(ph);
+                if (air.found("rho"))
+                {
+                    rhoAir_ =
+                        dimensionedScalar("rho", dimDensity, air).value();
+                }
+            }
+        }
+    }
+    if (rhoAir_ < 0)
+    {
+        FatalIOErrorInFunction(transport)
+            << "rho " << rhoAir_ << " of the air must not be negative"
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::picinSolver::readhRef()
+{
+    // As interFoam's readhRef.H
+    const uniformDimensionedScalarField hRef
+    (
+        IOobject
+        (
+            "hRef",
+            mesh_.time().constant(),
+            mesh_,
+            IOobject::READ_IF_PRESENT,
+            IOobject::NO_WRITE,
+            false
+        ),
+        dimensionedScalar(dimLength, Zero)
+    );
+    ghRef_ = -mag(g_)*hRef.value();
+}
+
+
+void Foam::picinSolver::updatePrgh()
+{
+    const vectorField& C = mesh_.C().primitiveField();
+    const scalarField& p = p_.primitiveField();
+    const scalarField& alpha = alpha_.primitiveField();
+    scalarField& prgh = p_rgh_.primitiveFieldRef();
+    forAll(prgh, celli)
+    {
+        const scalar rho = alpha[celli]*rho_ + (1 - alpha[celli])*rhoAir_;
+        prgh[celli] = p[celli] - rho*((g_ & C[celli]) - ghRef_);
+    }
+    p_rgh_.correctBoundaryConditions();
 }
 
 
@@ -195,6 +256,8 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     g_(readGravity(mesh)),
     rho_(1000),
     nu_(0),
+    rhoAir_(0),
+    ghRef_(0),
     phaseName_(getOrDefault<word>("phase", "water")),
     adjustTimeStep_(true),
     maxCo_(0.5),
@@ -304,6 +367,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     }
 
     readTransport();
+    readhRef();
     readControls();
 
     // A restarted run continues the leapfrog: the step before the restart
@@ -351,6 +415,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
         << grid_.spacing() << " from " << grid_.origin() << " ("
         << grid_.nDim() << "D)" << nl
         << "Liquid: rho " << rho_ << ", nu " << nu_ << "; gravity " << g_
+        << nl << "p_rgh: air rho " << rhoAir_ << ", ghRef " << ghRef_
         << endl;
 
     initParticles();
@@ -720,14 +785,7 @@ void Foam::picinSolver::write()
         pf.write();
     }
 
-    const vectorField& C = mesh_.C().primitiveField();
-    const scalarField& p = p_.primitiveField();
-    scalarField& prgh = p_rgh_.primitiveFieldRef();
-    forAll(prgh, celli)
-    {
-        prgh[celli] = p[celli] - rho_*(g_ & C[celli]);
-    }
-    p_rgh_.correctBoundaryConditions();
+    updatePrgh();
 
     particles_.write();
 }

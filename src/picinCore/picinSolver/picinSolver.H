@@ -27,6 +27,17 @@ Description
                            reseeding (particles per cell within bounds)
       write()              U, p, p_rgh, alpha.water and the cloud
 
+    p is the pressure relative to the free surface (p = 0 there). p_rgh is
+    interFoam's: p_rgh = p - rho gh, gh = (g & C) - ghRef,
+    ghRef = -mag(g) hRef, with the mixture density
+    rho = alpha rho_liquid + (1 - alpha) rho_air of the written alpha. The
+    air's density is that of the other phase of an interFoam-style
+    transportProperties (phases (water air); air { rho ...; }), zero
+    without one; hRef is read from constant/hRef when present (a
+    uniformDimensionedScalarField, as interFoam's), else 0. With rho_air 0
+    p_rgh is zero in the air, and with hRef at the still water level zero
+    in water at rest.
+
     It is the IOdictionary constant/picinProperties, registered with the
     mesh, so function objects find it with
     mesh.lookupObject<picinSolver>("picinProperties").
@@ -52,7 +63,9 @@ Description
     \endverbatim
 
     constant/transportProperties: nu and rho, or the water subdictionary of
-    an interFoam case (water { nu ...; rho ...; }). constant/g: gravity.
+    an interFoam case (water { nu ...; rho ...; }; the other phase's rho is
+    the air's, for p_rgh only). constant/g: gravity. constant/hRef
+    (optional): the reference height of p_rgh.
 
 SourceFiles
     picinSolver.C
@@ -112,6 +125,13 @@ private:
         //- Density and kinematic viscosity of the liquid
         scalar rho_;
         scalar nu_;
+
+        //- Density of the air (interFoam's other phase; 0 without one),
+        //  for p_rgh only
+        scalar rhoAir_;
+
+        //- Reference of gh: ghRef = -mag(g) hRef (constant/hRef, or 0)
+        scalar ghRef_;
 
         //- Phase name (alpha.<phase>)
         word phaseName_;
@@ -213,6 +233,12 @@ private:
         //- Read transportProperties
         void readTransport();
 
+        //- Read constant/hRef (if present) into ghRef_
+        void readhRef();
+
+        //- p_rgh = p - rho gh from p_ and alpha_
+        void updatePrgh();
+
         //- Read controlDict entries
         void readControls();
 
@@ -256,6 +282,7 @@ public:
             );
             const vector& g() const { return g_; }
             scalar rho() const { return rho_; }
+            scalar rhoAir() const { return rhoAir_; }
             scalar nu() const { return nu_; }
             picinParticles& particles() { return particles_; }
             const picinParticles& particles() const { return particles_; }

@@ -7,6 +7,7 @@ prints PASS:/FAIL: lines.
     checks.py idsRestart FULL_CASE RESTARTED_CASE TIME
     checks.py idsReseed CASE
     checks.py pRgh CASE --depth 0.5 [--hRef 0.5]
+    checks.py airVelocity CASE
 """
 
 import argparse
@@ -249,6 +250,28 @@ def pRgh(args):
           % (nWater, waterErr, expected, lim))
 
 
+def airVelocity(args):
+    """U is the liquid's velocity: zero in cells without liquid."""
+    case = FoamCase(args.case)
+    worst = (0.0, None)
+    water = 0.0
+    n = 0
+    for t, name in case.times(include_zero=False):
+        if not case.has_field(name, "U"):
+            continue
+        a = case.read_field(name, "alpha.water")
+        U = np.linalg.norm(case.read_field(name, "U"), axis=1)
+        n += 1
+        if (a == 0).any() and U[a == 0].max() >= worst[0]:
+            worst = (U[a == 0].max(), name)
+        if (a > 0).any():
+            water = max(water, U[a > 0].max())
+    check("U.air", n > 0 and worst[0] == 0,
+          "largest |U| over cells with alpha.water = 0 at %d write times: %.3g"
+          " m/s%s (limit 0; in the liquid up to %.3g m/s)"
+          % (n, worst[0], (" at t = %s" % worst[1]) if worst[0] else "", water))
+
+
 def main():
     ap = argparse.ArgumentParser()
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -264,6 +287,8 @@ def main():
     p.add_argument("--depth", type=float, default=0.5)
     p.add_argument("--hRef", type=float, default=0.0)
     p.set_defaults(func=pRgh)
+    p = sub.add_parser("airVelocity"); p.add_argument("case")
+    p.set_defaults(func=airVelocity)
     args = ap.parse_args()
     try:
         args.func(args)

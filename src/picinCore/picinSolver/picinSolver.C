@@ -160,6 +160,28 @@ void Foam::picinSolver::updatePrgh()
 }
 
 
+void Foam::picinSolver::updateU()
+{
+    U_.reconstruct(Uc_);
+
+    // The face velocities extrapolated into the air serve the transfer and
+    // the advection only; written, they show a flow where there is no
+    // liquid (the short flume at 1 s: 0.49 m/s in the air against 0.18 m/s
+    // in the water; tutorials/damBreak at 1 s: up to 2.9 m/s in cells
+    // without liquid)
+    const scalarField& alpha = alpha_.primitiveField();
+    vectorField& U = Uc_.primitiveFieldRef();
+    forAll(U, celli)
+    {
+        if (alpha[celli] <= 0)
+        {
+            U[celli] = Zero;
+        }
+    }
+    Uc_.correctBoundaryConditions();
+}
+
+
 void Foam::picinSolver::readControls()
 {
     const dictionary& dict = mesh_.time().controlDict();
@@ -753,8 +775,8 @@ void Foam::picinSolver::write()
         return;
     }
 
-    U_.reconstruct(Uc_);
     currentSurface().writeAlpha(alpha_);
+    updateU();
 
     if (writeParticleFraction_)
     {

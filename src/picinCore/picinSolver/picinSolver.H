@@ -27,6 +27,10 @@ Description
                            reseeding (particles per cell within bounds)
       write()              U, p, p_rgh, alpha.water and the cloud
 
+    U is the liquid's velocity: zero in cells without liquid
+    (alpha.water = 0). The face velocities extrapolated into the air for
+    the transfer and the advection are working values and not written.
+
     p is the pressure relative to the free surface (p = 0 there). p_rgh is
     interFoam's: p_rgh = p - rho gh, gh = (g & C) - ghRef,
     ghRef = -mag(g) hRef, with the mixture density
@@ -238,6 +242,10 @@ private:
 
         //- p_rgh = p - rho gh from p_ and alpha_
         void updatePrgh();
+
+        //- The cell velocity U from the face velocities, zero where
+        //  alpha_ is zero (the liquid's velocity)
+        void updateU();
 
         //- Read controlDict entries
         void readControls();

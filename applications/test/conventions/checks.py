@@ -8,6 +8,8 @@ prints PASS:/FAIL: lines.
     checks.py idsReseed CASE
     checks.py pRgh CASE --depth 0.5 [--hRef 0.5]
     checks.py airVelocity CASE
+    checks.py time0 CASE --before DIR --name NAME [--rhoAir R] [--hRef H]
+              [--hydrostatic | --pMax P]
 """
 
 import argparse
@@ -25,6 +27,9 @@ nFail = 0
 
 # Displacement by the density correction per step, cells (see ids)
 densityAllowance = 0.05
+
+# Offset of the surface rebuilt from the jittered particles, cells (see pRgh)
+surfaceHeads = 0.125
 
 
 def check(name, ok, detail):
@@ -224,7 +229,7 @@ def pRgh(args):
     airMax = 0.0
     waterErr = 0.0
     nAir = nWater = 0
-    for t, n in case.times(include_zero=False):
+    for t, n in case.times():
         if not case.has_field(n, "p_rgh"):
             continue
         a = case.read_field(n, "alpha.water")
@@ -241,13 +246,15 @@ def pRgh(args):
           " 1e-9 rho g h = %.3g Pa; rho g y at the top %.0f Pa)"
           % (nAir, airMax, 1e-9 * scale, rho * gmag * (hi @ up - lo @ up)))
     # Water cells: the surface the pressure sees is rebuilt from the
-    # particles; a tenth of a cell of hydrostatic head bounds its offset
-    # (measured: 3.4 Pa, 0.017 cells, on this tank)
-    lim = 0.1 * rho * gmag * dy
+    # particles, seeded with a jitter of half a sub-cell (a quarter cell at
+    # 4 per cell), i.e. up to an eighth of a cell off their lattice: an
+    # eighth of a cell of hydrostatic head bounds the surface's offset
+    # (measured on this tank: 11.6 Pa, 0.06 cells, at time 0, 3.4 Pa later)
+    lim = surfaceHeads * rho * gmag * dy
     check("pRgh.water.%s" % tag, nWater > 0 and waterErr <= lim,
           "largest |p_rgh - rho g (h - hRef)| in %d water cells %.3g Pa, against"
-          " rho g (h - hRef) = %.1f Pa (limit a tenth of a cell's head, %.3g Pa)"
-          % (nWater, waterErr, expected, lim))
+          " rho g (h - hRef) = %.1f Pa (limit %g of a cell's head, %.3g Pa)"
+          % (nWater, waterErr, expected, surfaceHeads, lim))
 
 
 def airVelocity(args):
@@ -272,6 +279,67 @@ def airVelocity(args):
           % (n, worst[0], (" at t = %s" % worst[1]) if worst[0] else "", water))
 
 
+def time0(args):
+    """The start time holds U, p and p_rgh; what was there is untouched."""
+    import filecmp
+    case = FoamCase(args.case)
+    tag = args.name
+    t0 = case.times()[0][1]
+    d0 = os.path.join(case.path, t0)
+    names = ["U", "p", "p_rgh"]
+    have = [n for n in names if case.has_field(t0, n)]
+    check("time0.fields.%s" % tag, len(have) == 3,
+          "start time %s holds %s (need U, p, p_rgh)" % (t0, " ".join(have) or "none of them"))
+    before = sorted(os.listdir(args.before))
+    changed = [f for f in before
+               if not os.path.isfile(os.path.join(d0, f))
+               or not filecmp.cmp(os.path.join(args.before, f), os.path.join(d0, f), shallow=False)]
+    check("time0.untouched.%s" % tag, not changed,
+          "files there before the run (%s) byte for byte unchanged%s"
+          % (" ".join(before), ("; changed: " + " ".join(changed)) if changed else ""))
+    if len(have) < 3:
+        return
+
+    a = case.read_field(t0, "alpha.water")
+    U = np.linalg.norm(case.read_field(t0, "U"), axis=1)
+    p = case.read_field(t0, "p")
+    pr = case.read_field(t0, "p_rgh")
+    g = case.read_g()
+    C = case.cell_centres
+    lo, hi = case.bounds
+    gmag = np.linalg.norm(g)
+    span = gmag * 1000.0 * np.abs((hi - lo) @ (g / gmag))
+    # Both cases start at rest: U is zero everywhere
+    check("time0.U.%s" % tag, U.max() == 0,
+          "largest |U| at %s: %.3g m/s (the particles start at rest)" % (t0, U.max()))
+    rho = a * 1000.0 + (1 - a) * args.rhoAir
+    err = np.abs(pr - (p - rho * ((C @ g) + gmag * args.hRef))).max()
+    # writePrecision 8: round-off of 8 significant digits of rho g y
+    check("time0.pRgh.%s" % tag, err <= 1e-7 * span,
+          "p_rgh = p - rho gh at %s with alpha.water and rho_air %g, hRef %g:"
+          " largest difference %.3g Pa (limit 1e-7 rho g H = %.3g Pa)"
+          % (t0, args.rhoAir, args.hRef, err, 1e-7 * span))
+    if args.hydrostatic:
+        # Water at rest: the first-step pressure is the hydrostatic one the
+        # run keeps, up to the surface's offset as in pRgh.water (measured:
+        # 16.1 Pa, 0.08 cells, in the surface row: the jittered seeding's
+        # surface relaxes)
+        t1 = case.times()[1][1]
+        p1 = case.read_field(t1, "p")
+        dy = abs(((case.cell_bounds[1] - case.cell_bounds[0]) @ (-g / gmag)).max())
+        lim = surfaceHeads * 1000.0 * gmag * dy
+        d = np.abs(p - p1).max()
+        check("time0.p.%s" % tag, d <= lim,
+              "largest |p(%s) - p(%s)| %.3g Pa, bottom p %.1f Pa (limit %g of"
+              " a cell's head, %.3g Pa)" % (t0, t1, d, p.max(), surfaceHeads, lim))
+    else:
+        # A released column: its first-step pressure lies between zero and
+        # the hydrostatic pressure under the column's height
+        check("time0.p.%s" % tag, p.min() >= -1e-6 * args.pMax and 0 < p.max() <= args.pMax,
+              "p at %s from %.3g to %.1f Pa (limits 0 and rho g H = %.1f Pa)"
+              % (t0, p.min(), p.max(), args.pMax))
+
+
 def main():
     ap = argparse.ArgumentParser()
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -289,6 +357,14 @@ def main():
     p.set_defaults(func=pRgh)
     p = sub.add_parser("airVelocity"); p.add_argument("case")
     p.set_defaults(func=airVelocity)
+    p = sub.add_parser("time0"); p.add_argument("case")
+    p.add_argument("--before", required=True)
+    p.add_argument("--name", required=True)
+    p.add_argument("--rhoAir", type=float, default=0.0)
+    p.add_argument("--hRef", type=float, default=0.0)
+    p.add_argument("--hydrostatic", action="store_true")
+    p.add_argument("--pMax", type=float, default=0.0)
+    p.set_defaults(func=time0)
     args = ap.parse_args()
     try:
         args.func(args)

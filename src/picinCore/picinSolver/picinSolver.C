@@ -258,6 +258,73 @@ void Foam::picinSolver::initParticles()
 }
 
 
+void Foam::picinSolver::writeStartFields()
+{
+    const fileName dir(mesh_.time().timePath());
+    const auto missing = [&dir](const word& name)
+    {
+        return !isFile(dir/name) && !isFile(dir/name + ".gz");
+    };
+    const bool needU = missing(Uc_.name());
+    const bool needP = missing(p_.name());
+    const bool needPrgh = missing(p_rgh_.name());
+    if (!needU && !needP && !needPrgh)
+    {
+        return;
+    }
+
+    // A first step without its motion: the particles' velocities onto the
+    // grid and the surface (for U and the alpha of p_rgh, not written),
+    // then gravity over the first time step and the projection (p). The
+    // working state it touches is either rebuilt by the first step
+    // (face velocities, surface) or put back (p: the first step's initial
+    // guess, costs)
+    const FixedList<double, NPHASES> cost0(cost_);
+    particleToGrid();
+    reconstructSurface();
+
+    // U is masked and p_rgh's density taken with the alpha beside them:
+    // the start time's own (e.g. from setFields), else the particles'
+    IOobject alphaIO
+    (
+        alpha_.name(),
+        mesh_.time().timeName(),
+        mesh_,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    if (alphaIO.typeHeaderOk<volScalarField>(true))
+    {
+        alpha_.primitiveFieldRef() =
+            volScalarField(alphaIO, mesh_).primitiveField();
+        alpha_.correctBoundaryConditions();
+    }
+    else
+    {
+        surface_.writeAlpha(alpha_);
+    }
+    updateU();
+
+    const scalar dt = mesh_.time().deltaTValue();
+    U_.addAcceleration(g_, dt);
+    projection_.solve(U_, surface_, p_, rho_, dt);
+    updatePrgh();
+
+    wordList written;
+    if (needU) { Uc_.write(); written.append(Uc_.name()); }
+    if (needP) { p_.write(); written.append(p_.name()); }
+    if (needPrgh) { p_rgh_.write(); written.append(p_rgh_.name()); }
+    Info<< "Wrote " << written << " into the start time "
+        << mesh_.time().timeName() << " (U from the particles, p of a"
+        << " first step of " << dt << " s)" << endl;
+
+    p_ = dimensionedScalar(dimPressure, Zero);
+    surfaceUpToDate_ = false;
+    cost_ = cost0;
+}
+
+
 void Foam::picinSolver::stopClock(const phase ph)
 {
     cost_[ph] +=
@@ -441,6 +508,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
         << endl;
 
     initParticles();
+    writeStartFields();
 }
 
 

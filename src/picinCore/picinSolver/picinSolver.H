@@ -31,6 +31,14 @@ Description
     (alpha.water = 0). The face velocities extrapolated into the air for
     the transfer and the advection are working values and not written.
 
+    The start time directory gets U, p and p_rgh as interFoam's has them,
+    each one only where it is missing (alpha.water and whatever the user
+    wrote are left alone): U from the particles' initial velocities
+    (transferred to the grid, zero without liquid), p the pressure of a
+    first step (gravity over the controlDict deltaT, projected; the
+    hydrostatic pressure for water at rest), p_rgh from that p. The state
+    of the run is left as it was: the first step is the same as without.
+
     p is the pressure relative to the free surface (p = 0 there). p_rgh is
     interFoam's: p_rgh = p - rho gh, gh = (g & C) - ghRef,
     ghRef = -mag(g) hRef, with the mixture density
@@ -246,6 +254,10 @@ private:
         //- The cell velocity U from the face velocities, zero where
         //  alpha_ is zero (the liquid's velocity)
         void updateU();
+
+        //- Write U, p and p_rgh into the start time directory where it
+        //  lacks them (see the class description)
+        void writeStartFields();
 
         //- Read controlDict entries
         void readControls();

@@ -10,6 +10,7 @@ prints PASS:/FAIL: lines.
     checks.py airVelocity CASE
     checks.py time0 CASE --before DIR --name NAME [--rhoAir R] [--hRef H]
               [--hydrostatic | --pMax P]
+    checks.py courant CASE --maxCo 0.5
 """
 
 import argparse
@@ -27,6 +28,10 @@ nFail = 0
 
 # Displacement by the density correction per step, cells (see ids)
 densityAllowance = 0.05
+
+# Courant number over maxCo from the density correction after the check,
+# fraction of maxCo (see courant)
+courantTolerance = 0.01
 
 # Offset of the surface rebuilt from the jittered particles, cells (see pRgh)
 surfaceHeads = 0.125
@@ -340,6 +345,23 @@ def time0(args):
               % (t0, p.min(), p.max(), args.pMax))
 
 
+def courant(args):
+    """The particle Courant number of every step is at most maxCo."""
+    text = open(os.path.join(args.case, "log.picinFoam")).read()
+    co = np.array([float(v) for v in
+                   re.findall(r"^Courant Number mean: \S+ max: (\S+)", text, re.M)])
+    redo = len(re.findall(r"step taken again", text))
+    # After the check the density correction moves the particles and
+    # carries the flow's velocity change along the displacement
+    # (densityCarryVelocity): measured up to 0.17% of maxCo on this case
+    lim = args.maxCo * (1 + courantTolerance)
+    check("courant.maxCo", len(co) > 0 and co.max() <= lim,
+          "largest particle Courant number over %d steps %.5f (limit maxCo %g"
+          " + %g%%, %.4f); %d steps taken again shorter"
+          % (len(co), co.max() if len(co) else float("nan"), args.maxCo,
+             100 * courantTolerance, lim, redo))
+
+
 def main():
     ap = argparse.ArgumentParser()
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -365,6 +387,9 @@ def main():
     p.add_argument("--hydrostatic", action="store_true")
     p.add_argument("--pMax", type=float, default=0.0)
     p.set_defaults(func=time0)
+    p = sub.add_parser("courant"); p.add_argument("case")
+    p.add_argument("--maxCo", type=float, default=0.5)
+    p.set_defaults(func=courant)
     args = ap.parse_args()
     try:
         args.func(args)

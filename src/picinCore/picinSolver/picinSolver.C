@@ -16,6 +16,14 @@ License
 namespace Foam
 {
     defineTypeNameAndDebug(picinSolver, 0);
+
+    //- Redos of one step at most (one has sufficed in tutorials/damBreak)
+    static const label maxStepRedos = 3;
+
+    //- A redo aims this fraction of maxCo: the shorter step gives nearly
+    //  the velocities of the longer one where the pressure turns the flow
+    //  at once (a second redo otherwise)
+    static const scalar redoTarget = 0.98;
 }
 
 
@@ -35,6 +43,23 @@ static IOobject picinPropertiesIO(const fvMesh& mesh)
         IOobject::NO_WRITE
     );
 }
+
+
+//- Time keeps its write flag and write interval index protected; a step
+//  taken again shorter must set them as Time::operator++ would have
+struct timeStateAccess
+:
+    public TimeState
+{
+    static bool TimeState::* writeTime()
+    {
+        return &timeStateAccess::writeTime_;
+    }
+    static label TimeState::* writeTimeIndex()
+    {
+        return &timeStateAccess::writeTimeIndex_;
+    }
+};
 
 
 static vector readGravity(const fvMesh& mesh)
@@ -440,6 +465,10 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     surfaceUpToDate_(false),
     CoMax_(0),
     CoMean_(0),
+    timeStart_(0),
+    lastDeltaTStart_(-1),
+    writeIndexStart_(0),
+    nRedos_(0),
     cost_(0.0),
     nSteps_(0),
     particleSteps_(0)
@@ -563,6 +592,11 @@ void Foam::picinSolver::setDeltaT()
 {
     Time& runTime = const_cast<Time&>(mesh_.time());
 
+    // The step's start, should it be taken again
+    timeStart_ = runTime.value();
+    lastDeltaTStart_ = lastDeltaT_;
+    writeIndexStart_ = runTime.*timeStateAccess::writeTimeIndex();
+
     scalar rateMax, rateMean;
     particles_.courantRates(rateMax, rateMean);
     if (!std::isfinite(rateMean) || !std::isfinite(rateMax))
@@ -611,7 +645,17 @@ void Foam::picinSolver::setDeltaT()
 
     if (adjustTimeStep_)
     {
-        const scalar maxDeltaFact = maxCo_/(CoMax_ + SMALL);
+        // The Courant number of a step is that of the velocities the
+        // particles reach in it. Limited on those at its start, the step
+        // grew by up to 20% while the flow accelerated (tutorials/damBreak
+        // reached 0.705 under maxCo 0.5). Gravity alone adds |g| dt: the
+        // step solves (r + |g|/h dt) dt = maxCo for the Courant rate r at
+        // its start. What the pressure adds is known after the projection
+        // only: gridToParticle() shortens a step that went beyond maxCo
+        const scalar a = mag(g_)*cmptMax(grid_.rSpacing());
+        const scalar dtCo =
+            2*maxCo_/(rateMax + sqrt(sqr(rateMax) + 4*a*maxCo_));
+        const scalar maxDeltaFact = dtCo/dt0;
         const scalar deltaTFact =
             min(min(maxDeltaFact, 1.0 + 0.1*maxDeltaFact), 1.2);
         scalar dt = min(deltaTFact*dt0, maxDeltaT_);
@@ -620,8 +664,87 @@ void Foam::picinSolver::setDeltaT()
             models_[i]->limitDeltaT(*this, dt);
         }
         runTime.setDeltaT(dt);
+
+        // Time::adjustDeltaT rounds the number of steps to the next write
+        // time to the nearest whole number, so the step can grow by up to
+        // half a step (tutorials/damBreak: Courant number 0.565 under
+        // maxCo 0.5 before a write), and shrinks it by a factor 5 at most
+        // (a write time missed after a step taken again shorter): take the
+        // next whole number above
+        runTime.setDeltaT
+        (
+            writeAlignedDeltaT(min(dt, runTime.deltaTValue())),
+            false
+        );
         Info<< "deltaT = " << runTime.deltaTValue() << endl;
     }
+}
+
+
+Foam::label Foam::picinSolver::writeIndex(const scalar t) const
+{
+    // Write intervals since the start of the run; 1e-6 of an interval
+    // takes a time that round-off left just short of a write time as that
+    // write time
+    const Time& runTime = mesh_.time();
+    const scalar interval =
+        runTime.controlDict().getOrDefault<scalar>("writeInterval", 0);
+    if (interval <= 0)
+    {
+        return 0;
+    }
+    return label((t - runTime.startTime().value())/interval + 1e-6);
+}
+
+
+void Foam::picinSolver::shortenStep(const scalar dt)
+{
+    Time& runTime = const_cast<Time&>(mesh_.time());
+    runTime.setTime(timeStart_ + dt, runTime.timeIndex());
+    runTime.setDeltaT(dt, false);
+
+    // The write flag of Time::operator++ for run-time write controls
+    const dictionary& dict = runTime.controlDict();
+    const word control(dict.getOrDefault<word>("writeControl", "timeStep"));
+    const scalar interval = dict.getOrDefault<scalar>("writeInterval", 0);
+    if
+    (
+        (control == "adjustableRunTime" || control == "runTime")
+     && interval > 0
+    )
+    {
+        // A write when the step still reaches the write time (Time takes
+        // one within half a step: the next, short step reaches it)
+        const label k = writeIndex(runTime.value());
+        const bool write = k > writeIndexStart_;
+        runTime.*timeStateAccess::writeTime() = write;
+        runTime.*timeStateAccess::writeTimeIndex() =
+            write ? k : writeIndexStart_;
+    }
+}
+
+
+Foam::scalar Foam::picinSolver::writeAlignedDeltaT(const scalar dt) const
+{
+    const Time& runTime = mesh_.time();
+    const dictionary& dict = runTime.controlDict();
+    const word control(dict.getOrDefault<word>("writeControl", "timeStep"));
+    const scalar interval = dict.getOrDefault<scalar>("writeInterval", 0);
+    if (control != "adjustableRunTime" || interval <= 0)
+    {
+        return dt;
+    }
+
+    // The time to the next write, as Time counts the write intervals from
+    // the start of the run
+    const label k = writeIndex(runTime.value());
+    const scalar toWrite =
+        runTime.startTime().value() + (k + 1)*interval - runTime.value();
+    if (toWrite <= 0)
+    {
+        return dt;
+    }
+    return toWrite/max(scalar(1), std::ceil(toWrite/dt - 1e-9));
 }
 
 
@@ -715,9 +838,8 @@ void Foam::picinSolver::project()
 }
 
 
-void Foam::picinSolver::gridToParticle()
+void Foam::picinSolver::transferToParticles()
 {
-    startClock();
     bool anyPIC = false;
     forAll(models_, i)
     {
@@ -738,9 +860,66 @@ void Foam::picinSolver::gridToParticle()
         uOld_,
         anyPIC ? &picWeight_ : nullptr
     );
+
     forAll(models_, i)
     {
         models_[i]->correctParticles(*this);
+    }
+}
+
+
+void Foam::picinSolver::gridToParticle()
+{
+    startClock();
+    // The particles' velocities at the start of the step, for a redo
+    if (adjustTimeStep_)
+    {
+        uStart_ = particles_.u();
+        if (particles_.affine()) CStart_ = particles_.C();
+    }
+    transferToParticles();
+
+    // The Courant number of the step is that of the velocities the
+    // particles have now: the pressure can change them at once (a jet
+    // hitting a wall is turned in one step: the largest particle velocity
+    // of tutorials/damBreak rose by 42% in the step to 0.6026 s, and by
+    // 33% at the steps over maxCo that a bound on the last steps'
+    // accelerations let through), so no bound from the start of the step
+    // holds. A step that went beyond maxCo is taken again, shortened to
+    // reach it: from the particles at its start, the solids, the transfer,
+    // the forces and the projection on. tutorials/damBreak to 1 s: largest
+    // Courant number 0.5002 (0.705 before), 173 of 1661 steps taken again,
+    // 40 s against 34 s. (The density correction that follows changes the
+    // velocities a little more: densityCarryVelocity)
+    for (label redo = 0; adjustTimeStep_ && redo < maxStepRedos; ++redo)
+    {
+        scalar rateMax, rateMean;
+        particles_.courantRates(rateMax, rateMean);
+        const scalar dt = mesh_.time().deltaTValue();
+        const scalar Co = rateMax*dt;
+        if (Co <= maxCo_ || uStart_.size() != particles_.size())
+        {
+            break;
+        }
+        const scalar dtNew = redoTarget*dt*maxCo_/Co;
+        Info<< "Particle Courant number " << Co << " over maxCo " << maxCo_
+            << ": step taken again with deltaT = " << dtNew << endl;
+        ++nRedos_;
+
+        particles_.u() = uStart_;
+        if (particles_.affine()) particles_.C() = CStart_;
+        shortenStep(dtNew);
+        lastDeltaT_ = lastDeltaTStart_;
+        stopClock(TRANSFER);
+
+        updateSolids();
+        particleToGrid();
+        reconstructSurface();
+        applyForces();
+        project();
+
+        startClock();
+        transferToParticles();
     }
     stopClock(TRANSFER);
 }
@@ -895,8 +1074,8 @@ void Foam::picinSolver::writeCost(Ostream& os) const
     forAll(cost_, i) total += cost_[i];
 
     os  << "picinFoam cost over " << nSteps_ << " steps ("
-        << particleSteps_/nSteps_ << " particles per step on average):"
-        << nl;
+        << particleSteps_/nSteps_ << " particles per step on average; "
+        << nRedos_ << " taken again shorter for maxCo):" << nl;
     forAll(cost_, i)
     {
         os  << "    " << names[i] << ": " << 1e3*cost_[i]/nSteps_

@@ -15,12 +15,18 @@ Description
     named function:
 
       setDeltaT()          dt from maxCo and maxDeltaT (system/controlDict)
+                           such that the particles stay within maxCo over
+                           the step under gravity
       updateSolids()       models move solids / paddles (before the step)
       particleToGrid()     particle velocities onto the MAC faces, extrapolate
       reconstructSurface() particle volume fraction and level set
       applyForces()        gravity (constant/g), viscosity (nu)
       project()            pressure Poisson equation with ghost-fluid p = 0
-      gridToParticle()     FLIP/PIC blend or APIC
+      gridToParticle()     FLIP/PIC blend or APIC; a step whose particle
+                           Courant number went over maxCo is taken again
+                           with the step that reaches maxCo (from
+                           updateSolids() on), so the Courant number of
+                           every step taken is at most maxCo
       advectParticles()    RK2/RK3 in the divergence-free field
       correctParticleDensity()  displace particles towards uniform density
       reseedParticles()    models act on the moved particles; optional
@@ -233,6 +239,18 @@ private:
         scalar CoMax_;
         scalar CoMean_;
 
+        //- At the start of the step, for a step taken again shorter: the
+        //  particles' velocities (and affine matrices), the time, the last
+        //  time step and Time's write interval index
+        DynamicList<vector> uStart_;
+        DynamicList<tensor> CStart_;
+        scalar timeStart_;
+        scalar lastDeltaTStart_;
+        label writeIndexStart_;
+
+        //- Steps taken again shorter (Courant number over maxCo)
+        label nRedos_;
+
         //- Cost per phase (s) and steps
         FixedList<double, NPHASES> cost_;
         label nSteps_;
@@ -254,6 +272,20 @@ private:
         //- The cell velocity U from the face velocities, zero where
         //  alpha_ is zero (the liquid's velocity)
         void updateU();
+
+        //- Particles take the grid velocity; the models correct them
+        void transferToParticles();
+
+        //- Write intervals of a run-time write control completed at t
+        label writeIndex(const scalar t) const;
+
+        //- The step being taken becomes dt long (a redo): Time's value,
+        //  step and write flag as if it had been dt from the start
+        void shortenStep(const scalar dt);
+
+        //- The time step at most dt that reaches the next write time of
+        //  an adjustableRunTime writeControl in whole steps (dt without)
+        scalar writeAlignedDeltaT(const scalar dt) const;
 
         //- Write U, p and p_rgh into the start time directory where it
         //  lacks them (see the class description)

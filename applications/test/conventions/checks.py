@@ -11,6 +11,7 @@ prints PASS:/FAIL: lines.
     checks.py time0 CASE --before DIR --name NAME [--rhoAir R] [--hRef H]
               [--hydrostatic | --pMax P]
     checks.py courant CASE --maxCo 0.5
+    checks.py volume CASE --reference CASE_AT_MAXCO_0.5 [--margin 1] [--name N]
 """
 
 import argparse
@@ -29,9 +30,8 @@ nFail = 0
 # Displacement by the density correction per step, cells (see ids)
 densityAllowance = 0.05
 
-# Courant number over maxCo from the density correction after the check,
-# fraction of maxCo (see courant)
-courantTolerance = 0.01
+# Courant number over maxCo, fraction of maxCo: round-off (see courant)
+courantTolerance = 1e-6
 
 # Offset of the surface rebuilt from the jittered particles, cells (see pRgh)
 surfaceHeads = 0.125
@@ -351,15 +351,32 @@ def courant(args):
     co = np.array([float(v) for v in
                    re.findall(r"^Courant Number mean: \S+ max: (\S+)", text, re.M)])
     redo = len(re.findall(r"step taken again", text))
-    # After the check the density correction moves the particles and
-    # carries the flow's velocity change along the displacement
-    # (densityCarryVelocity): measured up to 0.17% of maxCo on this case
+    # Every step keeps each particle within maxCo (the density correction
+    # that follows the check carries no particle beyond it); the log
+    # prints 8 significant digits
     lim = args.maxCo * (1 + courantTolerance)
     check("courant.maxCo", len(co) > 0 and co.max() <= lim,
-          "largest particle Courant number over %d steps %.5f (limit maxCo %g"
-          " + %g%%, %.4f); %d steps taken again shorter"
+          "largest particle Courant number over %d steps %.8g (limit maxCo %g"
+          " + %g%%, %.8g); %d steps taken again shorter"
           % (len(co), co.max() if len(co) else float("nan"), args.maxCo,
              100 * courantTolerance, lim, redo))
+
+
+def log_volumes(case):
+    text = open(os.path.join(case, "log.picinFoam")).read()
+    return np.array([float(v) for v in re.findall(r"level-set volume: (\S+)%", text)])
+
+
+def volume(args):
+    """Level-set volume at a large maxCo against the case at maxCo 0.5."""
+    v = log_volumes(args.case)
+    v0 = log_volumes(args.reference)
+    worst, worst0 = np.abs(v).max(), np.abs(v0).max()
+    lim = worst0 + args.margin
+    check(args.name, len(v) > 0 and worst <= lim,
+          "largest |level-set volume change| %.2f%% over %d steps, at maxCo 0.5"
+          " %.2f%% over %d steps (limit that + %g points, %.2f%%)"
+          % (worst, len(v), worst0, len(v0), args.margin, lim))
 
 
 def main():
@@ -390,6 +407,11 @@ def main():
     p = sub.add_parser("courant"); p.add_argument("case")
     p.add_argument("--maxCo", type=float, default=0.5)
     p.set_defaults(func=courant)
+    p = sub.add_parser("volume"); p.add_argument("case")
+    p.add_argument("--reference", required=True)
+    p.add_argument("--margin", type=float, default=1.0)
+    p.add_argument("--name", default="volume")
+    p.set_defaults(func=volume)
     args = ap.parse_args()
     try:
         args.func(args)

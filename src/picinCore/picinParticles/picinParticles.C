@@ -186,30 +186,44 @@ void Foam::picinParticles::advect
 (
     const faceVelocity& U,
     const scalar dt,
-    const label order
+    const label order,
+    const scalar maxSubCo
 )
 {
     nClamped_ = 0;
+    const vector& rh = grid_.rSpacing();
     const label n = x_.size();
     for (label i = 0; i < n; ++i)
     {
-        const point x0(x_[i]);
-        const vector u0(U.interpolate(x0));
-        point x1;
-        if (order >= 3)
+        point x0(x_[i]);
+        vector u0(U.interpolate(x0));
+        label nSub = 1;
+        if (maxSubCo > 0)
         {
-            // Ralston's third-order method
-            const vector u1(U.interpolate(x0 + 0.5*dt*u0));
-            const vector u2(U.interpolate(x0 + 0.75*dt*u1));
-            x1 = x0 + dt*((2.0/9.0)*u0 + (1.0/3.0)*u1 + (4.0/9.0)*u2);
+            const scalar Co = cmptMax(cmptMultiply(cmptMag(u0), rh))*dt;
+            nSub = max(label(1), label(std::ceil(Co/maxSubCo)));
         }
-        else
+        const scalar h = dt/nSub;
+        for (label s = 0; s < nSub; ++s)
         {
-            // Midpoint
-            x1 = x0 + dt*U.interpolate(x0 + 0.5*dt*u0);
+            if (s) u0 = U.interpolate(x0);
+            point x1;
+            if (order >= 3)
+            {
+                // Ralston's third-order method
+                const vector u1(U.interpolate(x0 + 0.5*h*u0));
+                const vector u2(U.interpolate(x0 + 0.75*h*u1));
+                x1 = x0 + h*((2.0/9.0)*u0 + (1.0/3.0)*u1 + (4.0/9.0)*u2);
+            }
+            else
+            {
+                // Midpoint
+                x1 = x0 + h*U.interpolate(x0 + 0.5*h*u0);
+            }
+            cell_[i] = locate(x1, x0);
+            x0 = x1;
         }
-        cell_[i] = locate(x1, x0);
-        x_[i] = x1;
+        x_[i] = x0;
     }
 }
 
@@ -217,7 +231,8 @@ void Foam::picinParticles::advect
 void Foam::picinParticles::displace
 (
     const faceVelocity& D,
-    const FixedList<scalarField, 3>* u
+    const FixedList<scalarField, 3>* u,
+    const vector& uMax
 )
 {
     forAll(x_, i)
@@ -226,7 +241,14 @@ void Foam::picinParticles::displace
         cell_[i] = locate(x, x_[i]);
         if (u)
         {
-            u_[i] += D.interpolate(*u, x) - D.interpolate(*u, x_[i]);
+            vector& ui = u_[i];
+            const vector u0(ui);
+            ui += D.interpolate(*u, x) - D.interpolate(*u, x_[i]);
+            for (direction d = 0; d < 3; ++d)
+            {
+                const scalar lim = max(uMax[d], mag(u0[d]));
+                ui[d] = min(max(ui[d], -lim), lim);
+            }
         }
         x_[i] = x;
     }

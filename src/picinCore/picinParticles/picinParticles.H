@@ -203,23 +203,28 @@ public:
             inline label locate(point& x, const point& xOld);
 
             //- Advect through the face velocity field: RK2 (midpoint) or
-            //  RK3 (Ralston's third order)
+            //  RK3 (Ralston's third order), each particle in as many equal
+            //  sub-steps as keep it within maxSubCo cells per sub-step
+            //  (at its velocity at the start; 0: one step)
             void advect
             (
                 const faceVelocity& U,
                 const scalar dt,
-                const label order
+                const label order,
+                const scalar maxSubCo = 0
             );
 
             //- Move every particle by the displacement field D. Given the
             //  grid velocity u (same layout as D), each particle also takes
             //  the change of u along its displacement, so that it carries
             //  its velocity relative to the flow rather than the flow's
-            //  velocity at the old position
+            //  velocity at the old position; the change takes no velocity
+            //  component beyond uMax_d (nor beyond what it was)
             void displace
             (
                 const faceVelocity& D,
-                const FixedList<scalarField, 3>* u = nullptr
+                const FixedList<scalarField, 3>* u = nullptr,
+                const vector& uMax = vector::uniform(VGREAT)
             );
 
             //- Recompute the cell of every particle (after moving them)

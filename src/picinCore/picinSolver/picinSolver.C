@@ -17,6 +17,15 @@ namespace Foam
 {
     defineTypeNameAndDebug(picinSolver, 0);
 
+    //- Courant number up to which densityCorrection is the fraction
+    //  relaxed per step; beyond it, per this many cells of motion. The
+    //  default 0.05 was chosen at maxCo 0.5 (Martin & Moyce volume drift,
+    //  flume wave damping); relaxed per step, ten times fewer steps at
+    //  maxCo 5 relax ten times less: tutorials/damBreak's level-set volume
+    //  fell by 8.5% at maxCo 5 against 1.7% at maxCo 0.5, by 2.5% with the
+    //  relaxation per cell of motion
+    static const scalar densityRelaxCo = 0.5;
+
     //- Redos of one step at most (one has sufficed in tutorials/damBreak)
     static const label maxStepRedos = 3;
 
@@ -377,6 +386,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     maxCo_(0.5),
     maxDeltaT_(GREAT),
     advectionOrder_(2),
+    advectionCo_(getOrDefault<scalar>("advectionCo", 1)),
     nExtrapolate_(getOrDefault<label>("extrapolationLayers", -1)),
     densityRelax_(getOrDefault<scalar>("densityCorrection", 0.05)),
     densityCarryVelocity_(getOrDefault<bool>("densityCarryVelocity", true)),
@@ -508,6 +518,13 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     {
         FatalIOErrorInFunction(*this)
             << "advection " << adv << " unknown: RK2 or RK3"
+            << exit(FatalIOError);
+    }
+
+    if (advectionCo_ < 0)
+    {
+        FatalIOErrorInFunction(*this)
+            << "advectionCo " << advectionCo_ << " must not be negative"
             << exit(FatalIOError);
     }
 
@@ -888,9 +905,9 @@ void Foam::picinSolver::gridToParticle()
     // holds. A step that went beyond maxCo is taken again, shortened to
     // reach it: from the particles at its start, the solids, the transfer,
     // the forces and the projection on. tutorials/damBreak to 1 s: largest
-    // Courant number 0.5002 (0.705 before), 173 of 1661 steps taken again,
-    // 40 s against 34 s. (The density correction that follows changes the
-    // velocities a little more: densityCarryVelocity)
+    // Courant number 0.5 (0.705 before), 174 of 1668 steps taken again,
+    // 37.6 s against 32.4 s. (The density correction that follows carries
+    // no particle beyond maxCo: correctParticleDensity())
     for (label redo = 0; adjustTimeStep_ && redo < maxStepRedos; ++redo)
     {
         scalar rateMax, rateMean;
@@ -928,7 +945,13 @@ void Foam::picinSolver::gridToParticle()
 void Foam::picinSolver::advectParticles()
 {
     startClock();
-    particles_.advect(U_, mesh_.time().deltaTValue(), advectionOrder_);
+    particles_.advect
+    (
+        U_,
+        mesh_.time().deltaTValue(),
+        advectionOrder_,
+        advectionCo_
+    );
     surfaceUpToDate_ = false;
     stopClock(ADVECTION);
 }
@@ -952,7 +975,16 @@ void Foam::picinSolver::correctParticleDensity()
         uOld_[d].swap(U_.u(d));
         validSave_[d].swap(U_.valid(d));
     }
-    projection_.solveDensity(U_, surface_, q_, densityRelax_);
+    // The density errors grow with the particles' motion: relax the same
+    // fraction per densityRelaxCo of it
+    scalar rateMax, rateMean;
+    particles_.courantRates(rateMax, rateMean);
+    const scalar Co = rateMax*mesh_.time().deltaTValue();
+    const scalar relax =
+        Co > densityRelaxCo
+      ? 1 - pow(1 - densityRelax_, Co/densityRelaxCo)
+      : densityRelax_;
+    projection_.solveDensity(U_, surface_, q_, relax);
     U_.extrapolate(2);
     U_.closeSolids();
 
@@ -960,7 +992,21 @@ void Foam::picinSolver::correctParticleDensity()
     // flow: without that, the correction mixes the velocities of
     // neighbouring particles (a small damping: 45 m tank, FLIP, first
     // harmonic 5 m from the paddle 1.9% higher with it, 7.5 m 0.5%)
-    particles_.displace(U_, densityCarryVelocity_ ? &uOld_ : nullptr);
+    // The carried change takes no particle beyond maxCo: the Courant check
+    // of gridToParticle() is behind (tutorials/damBreak at maxCo 5: 5.73
+    // without the limit)
+    const vector uMax
+    (
+        adjustTimeStep_
+      ? vector(maxCo_*grid_.spacing()/mesh_.time().deltaTValue())
+      : vector::uniform(VGREAT)
+    );
+    particles_.displace
+    (
+        U_,
+        densityCarryVelocity_ ? &uOld_ : nullptr,
+        uMax
+    );
 
     for (direction d = 0; d < 3; ++d)
     {

@@ -65,12 +65,17 @@ Description
         transfer            FLIP;       // FLIP or APIC
         FLIPCoeffs          { ratio 0.97; }
         advection           RK2;        // RK2 or RK3
+        advectionCo         1;          // cells per advection sub-step at
+                                        // most (0: one step per time step)
         particlesPerCell    4;          // 4 in 2D, 8 in 3D by default
         jitter              0.5;
         minParticlesPerCell 2;
         maxParticlesPerCell 16;
         extrapolationLayers 4;
-        densityCorrection   0.05;       // relaxation factor in [0, 1], 0: off
+        densityCorrection   0.05;       // relaxation factor in [0, 1], 0: off;
+                                        // per step up to a Courant number
+                                        // of 0.5, per half cell of motion
+                                        // beyond
         densityCarryVelocity true;      // displaced particles take the
                                         // flow's velocity change with them
         writeParticleFraction false;    // write the unclipped particle
@@ -161,6 +166,9 @@ private:
 
         //- Runge-Kutta order of the advection (2 or 3)
         label advectionOrder_;
+
+        //- Cells a particle moves at most per advection sub-step
+        scalar advectionCo_;
 
         //- Extrapolation layers
         label nExtrapolate_;

@@ -117,8 +117,9 @@ def ids(args):
     # Courant control) plus its displacement by the density correction,
     # which relaxes a fraction densityCorrection (0.05) of the density error
     # per step: allow maxCo + 0.05 cells per step. Measured on this run:
-    # at most 0.506 cells per step over all pairs of writes; a renumbered
-    # cloud moves ids by the size of the water column (70 cells)
+    # at most 0.489 cells per step over all pairs of writes (0.506 before
+    # every step kept to maxCo); a renumbered cloud moves ids by the size
+    # of the water column (70 cells)
     steps = log_steps(os.path.join(case.path, "log.picinFoam"))
     h = cell_size(case)
     h = np.where(h > 0, h, 1)

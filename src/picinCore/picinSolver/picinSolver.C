@@ -17,6 +17,23 @@ License
 namespace Foam
 {
     defineTypeNameAndDebug(picinSolver, 0);
+
+    //- Courant number up to which densityCorrection is the fraction
+    //  relaxed per step; beyond it, per this many cells of motion. The
+    //  default 0.05 was chosen at maxCo 0.5 (Martin & Moyce volume drift,
+    //  flume wave damping); relaxed per step, ten times fewer steps at
+    //  maxCo 5 relax ten times less: tutorials/damBreak's level-set volume
+    //  fell by 8.5% at maxCo 5 against 1.7% at maxCo 0.5, by 2.5% with the
+    //  relaxation per cell of motion
+    static const scalar densityRelaxCo = 0.5;
+
+    //- Redos of one step at most (one has sufficed in tutorials/damBreak)
+    static const label maxStepRedos = 3;
+
+    //- A redo aims this fraction of maxCo: the shorter step gives nearly
+    //  the velocities of the longer one where the pressure turns the flow
+    //  at once (a second redo otherwise)
+    static const scalar redoTarget = 0.98;
 }
 
 // Two orders of magnitude above any speed the case can produce (free fall
@@ -46,6 +63,23 @@ static IOobject picinPropertiesIO(const fvMesh& mesh)
         IOobject::NO_WRITE
     );
 }
+
+
+//- Time keeps its write flag and write interval index protected; a step
+//  taken again shorter must set them as Time::operator++ would have
+struct timeStateAccess
+:
+    public TimeState
+{
+    static bool TimeState::* writeTime()
+    {
+        return &timeStateAccess::writeTime_;
+    }
+    static label TimeState::* writeTimeIndex()
+    {
+        return &timeStateAccess::writeTimeIndex_;
+    }
+};
 
 
 static vector readGravity(const fvMesh& mesh)
@@ -107,6 +141,89 @@ void Foam::picinSolver::readTransport()
         FatalIOErrorInFunction(dict)
             << "rho " << rho_ << " must be positive" << exit(FatalIOError);
     }
+
+    // interFoam cases: the other phase is the air; its density enters
+    // p_rgh's mixture density only (the particles carry the liquid)
+    rhoAir_ = 0;
+    if (transport.found("phases"))
+    {
+        const wordList phases(transport.get<wordList>("phases"));
+        for (const word& ph : phases)
+        {
+            if (ph != phaseName_ && transport.isDict(ph))
+            {
+                const dictionary& air = transport.subDict(ph);
+                if (air.found("rho"))
+                {
+                    rhoAir_ =
+                        dimensionedScalar("rho", dimDensity, air).value();
+                }
+            }
+        }
+    }
+    if (rhoAir_ < 0)
+    {
+        FatalIOErrorInFunction(transport)
+            << "rho " << rhoAir_ << " of the air must not be negative"
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::picinSolver::readhRef()
+{
+    // As interFoam's readhRef.H
+    const uniformDimensionedScalarField hRef
+    (
+        IOobject
+        (
+            "hRef",
+            mesh_.time().constant(),
+            mesh_,
+            IOobject::READ_IF_PRESENT,
+            IOobject::NO_WRITE,
+            false
+        ),
+        dimensionedScalar(dimLength, Zero)
+    );
+    ghRef_ = -mag(g_)*hRef.value();
+}
+
+
+void Foam::picinSolver::updatePrgh()
+{
+    const vectorField& C = mesh_.C().primitiveField();
+    const scalarField& p = p_.primitiveField();
+    const scalarField& alpha = alpha_.primitiveField();
+    scalarField& prgh = p_rgh_.primitiveFieldRef();
+    forAll(prgh, celli)
+    {
+        const scalar rho = alpha[celli]*rho_ + (1 - alpha[celli])*rhoAir_;
+        prgh[celli] = p[celli] - rho*((g_ & C[celli]) - ghRef_);
+    }
+    p_rgh_.correctBoundaryConditions();
+}
+
+
+void Foam::picinSolver::updateU()
+{
+    U_.reconstruct(Uc_);
+
+    // The face velocities extrapolated into the air serve the transfer and
+    // the advection only; written, they show a flow where there is no
+    // liquid (the short flume at 1 s: 0.49 m/s in the air against 0.18 m/s
+    // in the water; tutorials/damBreak at 1 s: up to 2.9 m/s in cells
+    // without liquid)
+    const scalarField& alpha = alpha_.primitiveField();
+    vectorField& U = Uc_.primitiveFieldRef();
+    forAll(U, celli)
+    {
+        if (alpha[celli] <= 0)
+        {
+            U[celli] = Zero;
+        }
+    }
+    Uc_.correctBoundaryConditions();
 }
 
 
@@ -193,6 +310,73 @@ void Foam::picinSolver::initParticles()
 }
 
 
+void Foam::picinSolver::writeStartFields()
+{
+    const fileName dir(mesh_.time().timePath());
+    const auto missing = [&dir](const word& name)
+    {
+        return !isFile(dir/name) && !isFile(dir/name + ".gz");
+    };
+    const bool needU = missing(Uc_.name());
+    const bool needP = missing(p_.name());
+    const bool needPrgh = missing(p_rgh_.name());
+    if (!needU && !needP && !needPrgh)
+    {
+        return;
+    }
+
+    // A first step without its motion: the particles' velocities onto the
+    // grid and the surface (for U and the alpha of p_rgh, not written),
+    // then gravity over the first time step and the projection (p). The
+    // working state it touches is either rebuilt by the first step
+    // (face velocities, surface) or put back (p: the first step's initial
+    // guess, costs)
+    const FixedList<double, NPHASES> cost0(cost_);
+    particleToGrid();
+    reconstructSurface();
+
+    // U is masked and p_rgh's density taken with the alpha beside them:
+    // the start time's own (e.g. from setFields), else the particles'
+    IOobject alphaIO
+    (
+        alpha_.name(),
+        mesh_.time().timeName(),
+        mesh_,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    if (alphaIO.typeHeaderOk<volScalarField>(true))
+    {
+        alpha_.primitiveFieldRef() =
+            volScalarField(alphaIO, mesh_).primitiveField();
+        alpha_.correctBoundaryConditions();
+    }
+    else
+    {
+        surface_.writeAlpha(alpha_);
+    }
+    updateU();
+
+    const scalar dt = mesh_.time().deltaTValue();
+    U_.addAcceleration(g_, dt);
+    projection_.solve(U_, surface_, p_, rho_, dt);
+    updatePrgh();
+
+    wordList written;
+    if (needU) { Uc_.write(); written.append(Uc_.name()); }
+    if (needP) { p_.write(); written.append(p_.name()); }
+    if (needPrgh) { p_rgh_.write(); written.append(p_rgh_.name()); }
+    Info<< "Wrote " << written << " into the start time "
+        << mesh_.time().timeName() << " (U from the particles, p of a"
+        << " first step of " << dt << " s)" << endl;
+
+    p_ = dimensionedScalar(dimPressure, Zero);
+    surfaceUpToDate_ = false;
+    cost_ = cost0;
+}
+
+
 void Foam::picinSolver::stopClock(const phase ph)
 {
     cost_[ph] +=
@@ -213,11 +397,14 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     g_(readGravity(mesh)),
     rho_(1000),
     nu_(0),
+    rhoAir_(0),
+    ghRef_(0),
     phaseName_(getOrDefault<word>("phase", "water")),
     adjustTimeStep_(true),
     maxCo_(0.5),
     maxDeltaT_(GREAT),
     advectionOrder_(2),
+    advectionCo_(getOrDefault<scalar>("advectionCo", 1)),
     nExtrapolate_(getOrDefault<label>("extrapolationLayers", -1)),
     densityRelax_(getOrDefault<scalar>("densityCorrection", 0.05)),
     densityCarryVelocity_(getOrDefault<bool>("densityCarryVelocity", true)),
@@ -311,6 +498,10 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     initialSpeed_(0),
     velocityScaleReported_(false),
     courantWarned_(false),
+    timeStart_(0),
+    lastDeltaTStart_(-1),
+    writeIndexStart_(0),
+    nRedos_(0),
     cost_(0.0),
     nSteps_(0),
     particleSteps_(0)
@@ -327,6 +518,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     }
 
     readTransport();
+    readhRef();
     readControls();
 
     // A restarted run continues the leapfrog: the step before the restart
@@ -352,6 +544,13 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
             << exit(FatalIOError);
     }
 
+    if (advectionCo_ < 0)
+    {
+        FatalIOErrorInFunction(*this)
+            << "advectionCo " << advectionCo_ << " must not be negative"
+            << exit(FatalIOError);
+    }
+
     if (densityRelax_ < 0 || densityRelax_ > 1)
     {
         FatalIOErrorInFunction(*this)
@@ -374,6 +573,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
         << grid_.spacing() << " from " << grid_.origin() << " ("
         << grid_.nDim() << "D)" << nl
         << "Liquid: rho " << rho_ << ", nu " << nu_ << "; gravity " << g_
+        << nl << "p_rgh: air rho " << rhoAir_ << ", ghRef " << ghRef_
         << endl;
 
     // Misspelt entries would be ignored and their defaults used
@@ -390,6 +590,8 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
         initialSpeed_ = max(initialSpeed_, mag(particles_.u()[i]));
     }
     reduce(initialSpeed_, maxOp<scalar>());
+
+    writeStartFields();
 }
 
 
@@ -475,6 +677,11 @@ void Foam::picinSolver::setDeltaT()
 {
     Time& runTime = const_cast<Time&>(mesh_.time());
 
+    // The step's start, should it be taken again
+    timeStart_ = runTime.value();
+    lastDeltaTStart_ = lastDeltaT_;
+    writeIndexStart_ = runTime.*timeStateAccess::writeTimeIndex();
+
     scalar rateMax, rateMean;
     particles_.courantRates(rateMax, rateMean);
     if (!std::isfinite(rateMean) || !std::isfinite(rateMax))
@@ -553,7 +760,17 @@ void Foam::picinSolver::setDeltaT()
 
     if (adjustTimeStep_)
     {
-        const scalar maxDeltaFact = maxCo_/(CoMax_ + SMALL);
+        // The Courant number of a step is that of the velocities the
+        // particles reach in it. Limited on those at its start, the step
+        // grew by up to 20% while the flow accelerated (tutorials/damBreak
+        // reached 0.705 under maxCo 0.5). Gravity alone adds |g| dt: the
+        // step solves (r + |g|/h dt) dt = maxCo for the Courant rate r at
+        // its start. What the pressure adds is known after the projection
+        // only: gridToParticle() shortens a step that went beyond maxCo
+        const scalar a = mag(g_)*cmptMax(grid_.rSpacing());
+        const scalar dtCo =
+            2*maxCo_/(rateMax + sqrt(sqr(rateMax) + 4*a*maxCo_));
+        const scalar maxDeltaFact = dtCo/dt0;
         const scalar deltaTFact =
             min(min(maxDeltaFact, 1.0 + 0.1*maxDeltaFact), 1.2);
         scalar dt = min(deltaTFact*dt0, maxDeltaT_);
@@ -562,8 +779,87 @@ void Foam::picinSolver::setDeltaT()
             models_[i]->limitDeltaT(*this, dt);
         }
         runTime.setDeltaT(dt);
+
+        // Time::adjustDeltaT rounds the number of steps to the next write
+        // time to the nearest whole number, so the step can grow by up to
+        // half a step (tutorials/damBreak: Courant number 0.565 under
+        // maxCo 0.5 before a write), and shrinks it by a factor 5 at most
+        // (a write time missed after a step taken again shorter): take the
+        // next whole number above
+        runTime.setDeltaT
+        (
+            writeAlignedDeltaT(min(dt, runTime.deltaTValue())),
+            false
+        );
         Info<< "deltaT = " << runTime.deltaTValue() << endl;
     }
+}
+
+
+Foam::label Foam::picinSolver::writeIndex(const scalar t) const
+{
+    // Write intervals since the start of the run; 1e-6 of an interval
+    // takes a time that round-off left just short of a write time as that
+    // write time
+    const Time& runTime = mesh_.time();
+    const scalar interval =
+        runTime.controlDict().getOrDefault<scalar>("writeInterval", 0);
+    if (interval <= 0)
+    {
+        return 0;
+    }
+    return label((t - runTime.startTime().value())/interval + 1e-6);
+}
+
+
+void Foam::picinSolver::shortenStep(const scalar dt)
+{
+    Time& runTime = const_cast<Time&>(mesh_.time());
+    runTime.setTime(timeStart_ + dt, runTime.timeIndex());
+    runTime.setDeltaT(dt, false);
+
+    // The write flag of Time::operator++ for run-time write controls
+    const dictionary& dict = runTime.controlDict();
+    const word control(dict.getOrDefault<word>("writeControl", "timeStep"));
+    const scalar interval = dict.getOrDefault<scalar>("writeInterval", 0);
+    if
+    (
+        (control == "adjustableRunTime" || control == "runTime")
+     && interval > 0
+    )
+    {
+        // A write when the step still reaches the write time (Time takes
+        // one within half a step: the next, short step reaches it)
+        const label k = writeIndex(runTime.value());
+        const bool write = k > writeIndexStart_;
+        runTime.*timeStateAccess::writeTime() = write;
+        runTime.*timeStateAccess::writeTimeIndex() =
+            write ? k : writeIndexStart_;
+    }
+}
+
+
+Foam::scalar Foam::picinSolver::writeAlignedDeltaT(const scalar dt) const
+{
+    const Time& runTime = mesh_.time();
+    const dictionary& dict = runTime.controlDict();
+    const word control(dict.getOrDefault<word>("writeControl", "timeStep"));
+    const scalar interval = dict.getOrDefault<scalar>("writeInterval", 0);
+    if (control != "adjustableRunTime" || interval <= 0)
+    {
+        return dt;
+    }
+
+    // The time to the next write, as Time counts the write intervals from
+    // the start of the run
+    const label k = writeIndex(runTime.value());
+    const scalar toWrite =
+        runTime.startTime().value() + (k + 1)*interval - runTime.value();
+    if (toWrite <= 0)
+    {
+        return dt;
+    }
+    return toWrite/max(scalar(1), std::ceil(toWrite/dt - 1e-9));
 }
 
 
@@ -663,9 +959,8 @@ void Foam::picinSolver::project()
 }
 
 
-void Foam::picinSolver::gridToParticle()
+void Foam::picinSolver::transferToParticles()
 {
-    startClock();
     bool anyPIC = false;
     forAll(models_, i)
     {
@@ -686,9 +981,66 @@ void Foam::picinSolver::gridToParticle()
         uOld_,
         anyPIC ? &picWeight_ : nullptr
     );
+
     forAll(models_, i)
     {
         models_[i]->correctParticles(*this);
+    }
+}
+
+
+void Foam::picinSolver::gridToParticle()
+{
+    startClock();
+    // The particles' velocities at the start of the step, for a redo
+    if (adjustTimeStep_)
+    {
+        uStart_ = particles_.u();
+        if (particles_.affine()) CStart_ = particles_.C();
+    }
+    transferToParticles();
+
+    // The Courant number of the step is that of the velocities the
+    // particles have now: the pressure can change them at once (a jet
+    // hitting a wall is turned in one step: the largest particle velocity
+    // of tutorials/damBreak rose by 42% in the step to 0.6026 s, and by
+    // 33% at the steps over maxCo that a bound on the last steps'
+    // accelerations let through), so no bound from the start of the step
+    // holds. A step that went beyond maxCo is taken again, shortened to
+    // reach it: from the particles at its start, the solids, the transfer,
+    // the forces and the projection on. tutorials/damBreak to 1 s: largest
+    // Courant number 0.5 (0.705 before), 174 of 1668 steps taken again,
+    // 37.6 s against 32.4 s. (The density correction that follows carries
+    // no particle beyond maxCo: correctParticleDensity())
+    for (label redo = 0; adjustTimeStep_ && redo < maxStepRedos; ++redo)
+    {
+        scalar rateMax, rateMean;
+        particles_.courantRates(rateMax, rateMean);
+        const scalar dt = mesh_.time().deltaTValue();
+        const scalar Co = rateMax*dt;
+        if (Co <= maxCo_ || uStart_.size() != particles_.size())
+        {
+            break;
+        }
+        const scalar dtNew = redoTarget*dt*maxCo_/Co;
+        Info<< "Particle Courant number " << Co << " over maxCo " << maxCo_
+            << ": step taken again with deltaT = " << dtNew << endl;
+        ++nRedos_;
+
+        particles_.u() = uStart_;
+        if (particles_.affine()) particles_.C() = CStart_;
+        shortenStep(dtNew);
+        lastDeltaT_ = lastDeltaTStart_;
+        stopClock(TRANSFER);
+
+        updateSolids();
+        particleToGrid();
+        reconstructSurface();
+        applyForces();
+        project();
+
+        startClock();
+        transferToParticles();
     }
     stopClock(TRANSFER);
 }
@@ -697,7 +1049,13 @@ void Foam::picinSolver::gridToParticle()
 void Foam::picinSolver::advectParticles()
 {
     startClock();
-    particles_.advect(U_, mesh_.time().deltaTValue(), advectionOrder_);
+    particles_.advect
+    (
+        U_,
+        mesh_.time().deltaTValue(),
+        advectionOrder_,
+        advectionCo_
+    );
     surfaceUpToDate_ = false;
     stopClock(ADVECTION);
 }
@@ -721,7 +1079,16 @@ void Foam::picinSolver::correctParticleDensity()
         uOld_[d].swap(U_.u(d));
         validSave_[d].swap(U_.valid(d));
     }
-    projection_.solveDensity(U_, surface_, q_, densityRelax_);
+    // The density errors grow with the particles' motion: relax the same
+    // fraction per densityRelaxCo of it
+    scalar rateMax, rateMean;
+    particles_.courantRates(rateMax, rateMean);
+    const scalar Co = rateMax*mesh_.time().deltaTValue();
+    const scalar relax =
+        Co > densityRelaxCo
+      ? 1 - pow(1 - densityRelax_, Co/densityRelaxCo)
+      : densityRelax_;
+    projection_.solveDensity(U_, surface_, q_, relax);
     U_.extrapolate(2);
     U_.closeSolids();
 
@@ -729,7 +1096,21 @@ void Foam::picinSolver::correctParticleDensity()
     // flow: without that, the correction mixes the velocities of
     // neighbouring particles (a small damping: 45 m tank, FLIP, first
     // harmonic 5 m from the paddle 1.9% higher with it, 7.5 m 0.5%)
-    particles_.displace(U_, densityCarryVelocity_ ? &uOld_ : nullptr);
+    // The carried change takes no particle beyond maxCo: the Courant check
+    // of gridToParticle() is behind (tutorials/damBreak at maxCo 5: 5.73
+    // without the limit)
+    const vector uMax
+    (
+        adjustTimeStep_
+      ? vector(maxCo_*grid_.spacing()/mesh_.time().deltaTValue())
+      : vector::uniform(VGREAT)
+    );
+    particles_.displace
+    (
+        U_,
+        densityCarryVelocity_ ? &uOld_ : nullptr,
+        uMax
+    );
 
     for (direction d = 0; d < 3; ++d)
     {
@@ -797,8 +1178,8 @@ void Foam::picinSolver::write()
         return;
     }
 
-    U_.reconstruct(Uc_);
     currentSurface().writeAlpha(alpha_);
+    updateU();
 
     if (writeParticleFraction_)
     {
@@ -834,14 +1215,7 @@ void Foam::picinSolver::write()
         writeFluidFraction();
     }
 
-    const vectorField& C = mesh_.C().primitiveField();
-    const scalarField& p = p_.primitiveField();
-    scalarField& prgh = p_rgh_.primitiveFieldRef();
-    forAll(prgh, celli)
-    {
-        prgh[celli] = p[celli] - rho_*(g_ & C[celli]);
-    }
-    p_rgh_.correctBoundaryConditions();
+    updatePrgh();
 
     particles_.write();
 }
@@ -889,8 +1263,8 @@ void Foam::picinSolver::writeCost(Ostream& os) const
     forAll(cost_, i) total += cost_[i];
 
     os  << "picinFoam cost over " << nSteps_ << " steps ("
-        << particleSteps_/nSteps_ << " particles per step on average):"
-        << nl;
+        << particleSteps_/nSteps_ << " particles per step on average; "
+        << nRedos_ << " taken again shorter for maxCo):" << nl;
     forAll(cost_, i)
     {
         os  << "    " << names[i] << ": " << 1e3*cost_[i]/nSteps_

@@ -15,19 +15,48 @@ Description
     named function:
 
       setDeltaT()          dt from maxCo and maxDeltaT (system/controlDict)
+                           such that the particles stay within maxCo over
+                           the step under gravity
       updateSolids()       models move solids / paddles, the solids cut the
                            grid (before the step)
       particleToGrid()     particle velocities onto the MAC faces, extrapolate
       reconstructSurface() particle volume fraction and level set
       applyForces()        gravity (constant/g), viscosity (nu)
       project()            pressure Poisson equation with ghost-fluid p = 0
-      gridToParticle()     FLIP/PIC blend or APIC
+      gridToParticle()     FLIP/PIC blend or APIC; a step whose particle
+                           Courant number went over maxCo is taken again
+                           with the step that reaches maxCo (from
+                           updateSolids() on), so the Courant number of
+                           every step taken is at most maxCo
       advectParticles()    RK2/RK3 in the divergence-free field
       correctParticleDensity()  displace particles towards uniform density
       reseedParticles()    models act on the moved particles; optional
                            reseeding (particles per cell within bounds)
       write()              U, p, p_rgh, alpha.water and the cloud (and the
                            cells' fluidFraction when there are solids)
+
+    U is the liquid's velocity: zero in cells without liquid
+    (alpha.water = 0). The face velocities extrapolated into the air for
+    the transfer and the advection are working values and not written.
+
+    The start time directory gets U, p and p_rgh as interFoam's has them,
+    each one only where it is missing (alpha.water and whatever the user
+    wrote are left alone): U from the particles' initial velocities
+    (transferred to the grid, zero without liquid), p the pressure of a
+    first step (gravity over the controlDict deltaT, projected; the
+    hydrostatic pressure for water at rest), p_rgh from that p. The state
+    of the run is left as it was: the first step is the same as without.
+
+    p is the pressure relative to the free surface (p = 0 there). p_rgh is
+    interFoam's: p_rgh = p - rho gh, gh = (g & C) - ghRef,
+    ghRef = -mag(g) hRef, with the mixture density
+    rho = alpha rho_liquid + (1 - alpha) rho_air of the written alpha. The
+    air's density is that of the other phase of an interFoam-style
+    transportProperties (phases (water air); air { rho ...; }), zero
+    without one; hRef is read from constant/hRef when present (a
+    uniformDimensionedScalarField, as interFoam's), else 0. With rho_air 0
+    p_rgh is zero in the air, and with hRef at the still water level zero
+    in water at rest.
 
     It is the IOdictionary constant/picinProperties, registered with the
     mesh, so function objects find it with
@@ -39,6 +68,8 @@ Description
         transfer            FLIP;       // FLIP or APIC
         FLIPCoeffs          { ratio 0.97; }
         advection           RK2;        // RK2 or RK3
+        advectionCo         1;          // cells per advection sub-step at
+                                        // most (0: one step per time step)
         particlesPerCell    4;          // 4 in 2D, 8 in 3D by default
                                         // (at least 8 in 3D)
         jitter              0.5;
@@ -47,7 +78,10 @@ Description
         minParticlesPerCell 2;
         maxParticlesPerCell 16;
         extrapolationLayers 4;
-        densityCorrection   0.05;       // relaxation factor in [0, 1], 0: off
+        densityCorrection   0.05;       // relaxation factor in [0, 1], 0: off;
+                                        // per step up to a Courant number
+                                        // of 0.5, per half cell of motion
+                                        // beyond
         densityCarryVelocity true;      // displaced particles take the
                                         // flow's velocity change with them
         writeParticleFraction false;    // write the unclipped particle
@@ -61,8 +95,10 @@ Description
     \endverbatim
 
     constant/transportProperties: nu and rho, or the water subdictionary of
-    an interFoam case (water { nu ...; rho ...; }). constant/g: gravity.
-    constant/solids (optional): fixed structures, see solidGeometry.H.
+    an interFoam case (water { nu ...; rho ...; }; the other phase's rho is
+    the air's, for p_rgh only). constant/g: gravity. constant/hRef
+    (optional): the reference height of p_rgh. constant/solids (optional):
+    fixed structures, see solidGeometry.H.
 
 SourceFiles
     picinSolver.C
@@ -124,6 +160,13 @@ private:
         scalar rho_;
         scalar nu_;
 
+        //- Density of the air (interFoam's other phase; 0 without one),
+        //  for p_rgh only
+        scalar rhoAir_;
+
+        //- Reference of gh: ghRef = -mag(g) hRef (constant/hRef, or 0)
+        scalar ghRef_;
+
         //- Phase name (alpha.<phase>)
         word phaseName_;
 
@@ -134,6 +177,9 @@ private:
 
         //- Runge-Kutta order of the advection (2 or 3)
         label advectionOrder_;
+
+        //- Cells a particle moves at most per advection sub-step
+        scalar advectionCo_;
 
         //- Extrapolation layers
         label nExtrapolate_;
@@ -227,6 +273,18 @@ private:
         //- Has a fixed time step above maxFixedCourant been warned about?
         bool courantWarned_;
 
+        //- At the start of the step, for a step taken again shorter: the
+        //  particles' velocities (and affine matrices), the time, the last
+        //  time step and Time's write interval index
+        DynamicList<vector> uStart_;
+        DynamicList<tensor> CStart_;
+        scalar timeStart_;
+        scalar lastDeltaTStart_;
+        label writeIndexStart_;
+
+        //- Steps taken again shorter (Courant number over maxCo)
+        label nRedos_;
+
         //- Cost per phase (s) and steps
         FixedList<double, NPHASES> cost_;
         label nSteps_;
@@ -238,6 +296,34 @@ private:
 
         //- Read transportProperties
         void readTransport();
+
+        //- Read constant/hRef (if present) into ghRef_
+        void readhRef();
+
+        //- p_rgh = p - rho gh from p_ and alpha_
+        void updatePrgh();
+
+        //- The cell velocity U from the face velocities, zero where
+        //  alpha_ is zero (the liquid's velocity)
+        void updateU();
+
+        //- Particles take the grid velocity; the models correct them
+        void transferToParticles();
+
+        //- Write intervals of a run-time write control completed at t
+        label writeIndex(const scalar t) const;
+
+        //- The step being taken becomes dt long (a redo): Time's value,
+        //  step and write flag as if it had been dt from the start
+        void shortenStep(const scalar dt);
+
+        //- The time step at most dt that reaches the next write time of
+        //  an adjustableRunTime writeControl in whole steps (dt without)
+        scalar writeAlignedDeltaT(const scalar dt) const;
+
+        //- Write U, p and p_rgh into the start time directory where it
+        //  lacks them (see the class description)
+        void writeStartFields();
 
         //- Read controlDict entries
         void readControls();
@@ -303,6 +389,7 @@ public:
             );
             const vector& g() const { return g_; }
             scalar rho() const { return rho_; }
+            scalar rhoAir() const { return rhoAir_; }
             scalar nu() const { return nu_; }
             picinParticles& particles() { return particles_; }
             const picinParticles& particles() const { return particles_; }

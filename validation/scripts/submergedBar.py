@@ -56,7 +56,8 @@ def read_data(folder):
 
 
 def read_pic(case):
-    t, eta, meta = read_gauges(case, return_meta=True)
+    t, eta, _, meta = read_gauges(os.path.join(case, "postProcessing", "gauges"),
+                               return_meta=True)
     return t, {n: eta[:, n - 1] for n in range(1, 12)}
 
 

@@ -140,6 +140,30 @@ inline void Foam::freeSurface::deposit
 }
 
 
+void Foam::freeSurface::markBlock
+(
+    const labelVector& ijk,
+    List<bool>& mark
+) const
+{
+    labelVector o;
+    for (o.z() = -1; o.z() <= 1; ++o.z())
+    {
+        if (!grid_.solved(2) && o.z()) continue;
+        for (o.y() = -1; o.y() <= 1; ++o.y())
+        {
+            if (!grid_.solved(1) && o.y()) continue;
+            for (o.x() = -1; o.x() <= 1; ++o.x())
+            {
+                if (!grid_.solved(0) && o.x()) continue;
+                const labelVector m(ijk + o);
+                if (grid_.inBox(m)) mark[grid_.index(m)] = true;
+            }
+        }
+    }
+}
+
+
 Foam::label Foam::freeSurface::markNearSolid(const scalarField& cellFraction)
 {
     const labelList& cells = grid_.cellLabels();
@@ -169,21 +193,7 @@ Foam::label Foam::freeSurface::markNearSolid(const scalarField& cellFraction)
         if (!touchesFluid) continue;
         ++nBoundary;
 
-        labelVector o;
-        for (o.z() = -1; o.z() <= 1; ++o.z())
-        {
-            if (!grid_.solved(2) && o.z()) continue;
-            for (o.y() = -1; o.y() <= 1; ++o.y())
-            {
-                if (!grid_.solved(1) && o.y()) continue;
-                for (o.x() = -1; o.x() <= 1; ++o.x())
-                {
-                    if (!grid_.solved(0) && o.x()) continue;
-                    const labelVector m(ijk + o);
-                    if (grid_.inBox(m)) nearSolid_[grid_.index(m)] = true;
-                }
-            }
-        }
+        markBlock(ijk, nearSolid_);
     }
     return nBoundary;
 }
@@ -205,22 +215,7 @@ void Foam::freeSurface::updateReference(const solidGeometry& solids)
     forAll(nearSolid_, c)
     {
         if (!nearSolid_[c]) continue;
-        const labelVector ijk(grid_.ijk(c));
-        labelVector o;
-        for (o.z() = -1; o.z() <= 1; ++o.z())
-        {
-            if (!grid_.solved(2) && o.z()) continue;
-            for (o.y() = -1; o.y() <= 1; ++o.y())
-            {
-                if (!grid_.solved(1) && o.y()) continue;
-                for (o.x() = -1; o.x() <= 1; ++o.x())
-                {
-                    if (!grid_.solved(0) && o.x()) continue;
-                    const labelVector m(ijk + o);
-                    if (grid_.inBox(m)) sampled[grid_.index(m)] = true;
-                }
-            }
-        }
+        markBlock(grid_.ijk(c), sampled);
     }
 
     // A regular lattice of samples of the fluid, deposited as particles

@@ -135,6 +135,9 @@ class freeSurface
         //- Liquid and interior flags from the level set
         void markLiquid();
 
+        //- Mark the cells of the 3^nDim block around ijk (in the box)
+        void markBlock(const labelVector& ijk, List<bool>& mark) const;
+
         //- Cells with fluid fraction below 1 that exist and touch fluid
         //  (the solids' boundary cells): nearSolid_ marks their 3^nDim
         //  blocks; returns the boundary cells' count

@@ -300,8 +300,9 @@ Foam::scalar Foam::solidShapes::triSurfaceShape::localSolidFraction
         return planarSolid::localSolidFraction(cell);
     }
     if (!cell.overlaps(bb_)) return 0;
+    // nearest() searches within half the span: the cell's half diagonal
     const point c(cell.centre());
-    const pointIndexHit hit(search_->nearest(c, 0.5*cell.span()));
+    const pointIndexHit hit(search_->nearest(c, cell.span()));
     if (!hit.hit())
     {
         // The surface is farther than the cell's half span: wholly in or out
@@ -323,7 +324,7 @@ Foam::scalar Foam::solidShapes::triSurfaceShape::localFaceSolidFraction
     }
     if (!face.overlaps(bb_)) return 0;
     const point c(face.centre());
-    const pointIndexHit hit(search_->nearest(c, 0.5*face.span()));
+    const pointIndexHit hit(search_->nearest(c, face.span()));
     if (!hit.hit())
     {
         return search_->calcInside(pointField(1, c))[0] ? 1 : 0;

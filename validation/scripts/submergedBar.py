@@ -104,18 +104,22 @@ def compare(name, t, series, data):
         rmse = np.sqrt(np.mean((num - ed) ** 2)) / H
         hd = harmonics(td, ed)
         hn = harmonics(td, num)
-        rows.append((n, rmse, hn, hd))
+        # this gauge's own best lag, against gauge 4's: the phase error
+        # gathered on the way (positive: the numerical wave arrives late)
+        own = best_lag(t, series[n], td, ed) - lag
+        rows.append((n, rmse, hn, hd, own))
     return lag, rows
 
 
 def report(name, lag, rows, wall):
     print("# %s: time lag %.3f s (aligns gauge 4)%s" % (
         name, lag, "" if wall is None else "; wall time %.0f s" % wall))
-    print("# gauge  x(m)  RMSE/H   A1/A1data A2/A2data A3/A3data   A1data A2data A3data (m)")
-    for n, rmse, hn, hd in rows:
-        print("%s %2d %5.1f  %6.3f   %8.3f %9.3f %9.3f   %.4f %.4f %.4f" % (
+    print("# gauge  x(m)  RMSE/H   A1/A1data A2/A2data A3/A3data   A1data A2data A3data (m)"
+          "   lag vs gauge 4 (s)")
+    for n, rmse, hn, hd, own in rows:
+        print("%s %2d %5.1f  %6.3f   %8.3f %9.3f %9.3f   %.4f %.4f %.4f   %+.3f" % (
             name, n, GAUGE_X[n - 1], rmse, hn[0] / hd[0], hn[1] / hd[1], hn[2] / hd[2],
-            hd[0], hd[1], hd[2]))
+            hd[0], hd[1], hd[2], own))
     r = np.array([x[1] for x in rows[:5]])
     a1 = np.array([x[2][0] / x[3][0] for x in rows])
     print("%s summary: RMSE/H at gauges 4-8 max %.3f (target 0.15); "

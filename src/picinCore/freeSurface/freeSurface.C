@@ -26,9 +26,13 @@ static const label referenceSamples3D = 8;
 
 //- A cut cell's level set comes from its own filling against the reference
 //  when a uniform filling would give it at least this much kernel weight
-//  (in cells' volume); below, the kernel barely reaches its fluid and it
-//  takes its uncut neighbours' level set
+//  (in cells' volume); below, the kernel barely reaches its fluid
 static const scalar minReferenceWeight = 0.1;
+
+//- A cut cell whose uncut neighbours put it deeper than this share of a
+//  cell under the surface is liquid whatever its own particles say
+static const scalar deepFraction = 0.25;
+
 
 
 } // End namespace Foam
@@ -278,9 +282,9 @@ void Foam::freeSurface::levelSetCells()
         // Near a solid the filling is measured against the reference (a
         // uniform filling of the fluid gives 1), so that the kernel's plane
         // response is inverted as in the open. In a cut cell the ratio is
-        // that of the deposits (the fluid fraction cancels), as smooth as
-        // elsewhere where the kernel reaches enough of the cell's fluid;
-        // the others are left to extendLevelSet (GREAT until then)
+        // that of the deposits (the fluid fraction cancels); where the
+        // kernel barely reaches the cell's fluid, it is left to
+        // extendLevelSet (GREAT until then)
         const bool near = ref && nearSolid_[c];
         const bool cut = cf[c] > 0 && cf[c] < 1;
         if (cut && !(near && refDeposit_[c] >= minReferenceWeight))
@@ -301,8 +305,8 @@ void Foam::freeSurface::levelSetCells()
 
 void Foam::freeSurface::extendLevelSet(const faceVelocity* U)
 {
-    // Cut cells that the kernel barely reaches (or all cut cells, without
-    // a reference) take the level set of their uncut face neighbours,
+    // Cut cells that the kernel barely reaches, and those that their uncut
+    // face neighbours put under water, take the neighbours' level set,
     // weighted by the open fraction of the face between them. (Tried
     // instead: a least-squares plane through the level set of the open
     // water within two cells; at a steep beach and a tilted box piercing
@@ -314,7 +318,7 @@ void Foam::freeSurface::extendLevelSet(const faceVelocity* U)
 
     forAll(alpha_, c)
     {
-        if (phi_[c] < GREAT) continue;
+        if (!(cf[c] > 0 && cf[c] < 1)) continue;
         const labelVector ijk(grid_.ijk(c));
         scalar sw = 0, sphi = 0;
         for (direction d = 0; d < 3 && U; ++d)
@@ -337,7 +341,21 @@ void Foam::freeSurface::extendLevelSet(const faceVelocity* U)
                 sphi += w*phi_[c + s];
             }
         }
-        phi_[c] = sw > 0 ? sphi/sw : levelSet(alpha_[c], h);
+        if (sw > 0 && (phi_[c] == GREAT || sphi/sw < -deepFraction*h))
+        {
+            // Under water by the neighbours: liquid, whatever the cell's
+            // own particles say. They lag behind a moving solid: a paddle
+            // drawing back opens cut cells its particles have not reached
+            // yet; read as air 2 m under the surface, the water rushed into
+            // them at 9 m/s. (At a water line the neighbours' mean is no
+            // guide: a cut cell above the water took -h/200 from a water
+            // cell below and an air cell beside it.)
+            phi_[c] = sphi/sw;
+        }
+        else if (phi_[c] == GREAT)
+        {
+            phi_[c] = levelSet(alpha_[c], h);
+        }
     }
 }
 

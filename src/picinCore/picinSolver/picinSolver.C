@@ -502,6 +502,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     lastDeltaTStart_(-1),
     writeIndexStart_(0),
     nRedos_(0),
+    accelRate_(0),
     cost_(0.0),
     nSteps_(0),
     particleSteps_(0)
@@ -763,13 +764,17 @@ void Foam::picinSolver::setDeltaT()
         // The Courant number of a step is that of the velocities the
         // particles reach in it. Limited on those at its start, the step
         // grew by up to 20% while the flow accelerated (tutorials/damBreak
-        // reached 0.705 under maxCo 0.5). Gravity alone adds |g| dt: the
-        // step solves (r + |g|/h dt) dt = maxCo for the Courant rate r at
-        // its start. What the pressure adds is known after the projection
-        // only: gridToParticle() shortens a step that went beyond maxCo
-        const scalar a = mag(g_)*cmptMax(grid_.rSpacing());
-        const scalar dtCo =
-            2*maxCo_/(rateMax + sqrt(sqr(rateMax) + 4*a*maxCo_));
+        // reached 0.705 under maxCo 0.5). The step solves (r + a dt) dt =
+        // maxCo for the Courant rate r at its start and the largest rate
+        // of change a of a particle's Courant rate in the last step (|g|/h
+        // in free fall). Not |g|/h always: in water the pressure holds
+        // gravity, and that bound halved the steps of a wave flume (42
+        // steps against 21 over 1.2 s of tutorials/waveFlume/picinFoamShort).
+        // What the pressure adds is known after the projection only:
+        // gridToParticle() shortens a step that went beyond maxCo
+        const scalar a = accelRate_;
+        const scalar denom = rateMax + sqrt(sqr(rateMax) + 4*a*maxCo_);
+        const scalar dtCo = denom > VSMALL ? 2*maxCo_/denom : GREAT;
         const scalar maxDeltaFact = dtCo/dt0;
         const scalar deltaTFact =
             min(min(maxDeltaFact, 1.0 + 0.1*maxDeltaFact), 1.2);
@@ -1041,6 +1046,22 @@ void Foam::picinSolver::gridToParticle()
 
         startClock();
         transferToParticles();
+    }
+
+    // The largest rate of change of a particle's Courant rate, for the
+    // next step's length
+    accelRate_ = 0;
+    if (adjustTimeStep_ && uStart_.size() == particles_.size())
+    {
+        const vector& rh = grid_.rSpacing();
+        const DynamicList<vector>& u = particles_.u();
+        forAll(u, i)
+        {
+            const vector du(cmptMag(u[i] - uStart_[i]));
+            accelRate_ = max(accelRate_, cmptMax(cmptMultiply(du, rh)));
+        }
+        accelRate_ /= mesh_.time().deltaTValue();
+        reduce(accelRate_, maxOp<scalar>());
     }
     stopClock(TRANSFER);
 }

@@ -285,6 +285,10 @@ private:
         //- Steps taken again shorter (Courant number over maxCo)
         label nRedos_;
 
+        //- Largest rate of change of a particle's Courant rate over the
+        //  last step (1/s^2)
+        scalar accelRate_;
+
         //- Cost per phase (s) and steps
         FixedList<double, NPHASES> cost_;
         label nSteps_;

@@ -89,52 +89,73 @@ Foam::freeSurface::freeSurface(const uniformGrid& grid, const dictionary& dict)
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+Foam::freeSurface::kernelStencil Foam::freeSurface::stencil
+(
+    const scalarField& cellFraction
+) const
+{
+    kernelStencil k;
+    const labelVector n(grid_.n());
+    const label stride[3] = {1, n.x(), n.x()*n.y()};
+    const point o(grid_.localOrigin());
+    k.nDim = grid_.nDim();
+    k.nCorners = nCorners_;
+    for (label d = 0; d < 3; ++d)
+    {
+        const label e = dims_[d];
+        k.dim[d] = e;
+        k.nMax[d] = n[e] - 2;
+        k.stride[d] = stride[e];
+        k.origin[d] = o[e];
+        k.rh[d] = grid_.rSpacing()[e];
+    }
+    for (label c = 0; c < 8; ++c)
+    {
+        k.offset[c] = c < nCorners_ ? cornerOffset_[c] : 0;
+    }
+    k.cells = grid_.cellLabels().cdata();
+    k.fraction = cellFraction.cdata();
+    return k;
+}
+
+
 inline void Foam::freeSurface::deposit
 (
+    const kernelStencil& k,
     const point& x,
     const label own,
     const scalar w0,
-    const scalarField& cellFraction,
-    scalarField& target
-) const
+    scalar* target
+)
 {
     // Multilinear deposit on the cell centres; weight that would land on a
     // cell that does not exist, or lies wholly in a solid, goes to the
     // point's own cell: next to a wall on a grid line a regular lattice
     // then still gives alpha = 1
-    const labelVector n(grid_.n());
-    const label stride[3] = {1, n.x(), n.x()*n.y()};
-    const point o(grid_.localOrigin());
-    const vector& rh = grid_.rSpacing();
-    const labelList& cells = grid_.cellLabels();
-    const label nDim = grid_.nDim();
-
     scalar f[3] = {0, 0, 0};
     label base = 0;
-    for (label k = 0; k < nDim; ++k)
+    for (label d = 0; d < k.nDim; ++d)
     {
-        const label e = dims_[k];
-        const scalar se = (x[e] - o[e])*rh[e] - 0.5;
-        const label nMax = n[e] - 2;
+        const scalar se = (x[k.dim[d]] - k.origin[d])*k.rh[d] - 0.5;
         label b = label(floor(se));
-        b = b < 0 ? 0 : (b > nMax ? nMax : b);
+        b = b < 0 ? 0 : (b > k.nMax[d] ? k.nMax[d] : b);
         const scalar fe = se - b;
-        f[k] = fe < 0 ? 0 : (fe > 1 ? 1 : fe);
-        base += b*stride[e];
+        f[d] = fe < 0 ? 0 : (fe > 1 ? 1 : fe);
+        base += b*k.stride[d];
     }
     scalar w[8];
-    uniformGrid::multilinearWeights(nDim, f, w);
+    uniformGrid::multilinearWeights(k.nDim, f, w);
     scalar lost = 0;
-    for (label ci = 0; ci < nCorners_; ++ci)
+    for (label c = 0; c < k.nCorners; ++c)
     {
-        const label idx = base + cornerOffset_[ci];
-        if (cells[idx] >= 0 && cellFraction[idx] > 0)
+        const label idx = base + k.offset[c];
+        if (k.cells[idx] >= 0 && k.fraction[idx] > 0)
         {
-            target[idx] += w0*w[ci];
+            target[idx] += w0*w[c];
         }
         else
         {
-            lost += w[ci];
+            lost += w[c];
         }
     }
     if (lost > 0)
@@ -236,6 +257,7 @@ void Foam::freeSurface::updateReference(const solidGeometry& solids)
 
     refDeposit_.setSize(cf.size());
     refDeposit_ = 0;
+    const kernelStencil k(stencil(cf));
     forAll(sampled, c)
     {
         if (!sampled[c] || cells[c] < 0 || cf[c] <= 0) continue;
@@ -254,7 +276,7 @@ void Foam::freeSurface::updateReference(const solidGeometry& solids)
                         lo.z() + (s.z() + 0.5)*h.z()/nSub.z()
                     );
                     if (cf[c] < 1 && solids.inside(x)) continue;
-                    deposit(x, c, w, cf, refDeposit_);
+                    deposit(k, x, c, w, refDeposit_.data());
                 }
             }
         }
@@ -425,9 +447,12 @@ void Foam::freeSurface::update
     alpha_ = 0;
     const DynamicList<point>& x = particles.x();
     const DynamicList<label>& pc = particles.cell();
-    forAll(x, i)
+    const kernelStencil k(stencil(cellFraction));
+    scalar* a = alpha_.data();
+    const label np = x.size();
+    for (label i = 0; i < np; ++i)
     {
-        deposit(x[i], pc[i], 1, cellFraction, alpha_);
+        deposit(k, x[i], pc[i], 1, a);
     }
     const scalar vp = 1.0/nPerCell_;
     bool anyCut = false;

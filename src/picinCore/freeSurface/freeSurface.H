@@ -113,17 +113,38 @@ class freeSurface
 
     // Private Member Functions
 
+        //- What the kernel deposit needs, per solved direction k, held in
+        //  one local so that the compiler keeps it in registers over the
+        //  particle loop (read through the grid, it was reloaded for each
+        //  particle: the stores to the deposit may alias it)
+        struct kernelStencil
+        {
+            label nDim;
+            label nCorners;
+            label dim[3];
+            label nMax[3];
+            label stride[3];
+            scalar origin[3];
+            scalar rh[3];
+            label offset[8];
+            const label* cells;
+            const scalar* fraction;
+        };
+
+        //- The stencil for the cells' fluid fractions cellFraction
+        kernelStencil stencil(const scalarField& cellFraction) const;
+
         //- Add weight w of a point at x in structured cell own to target
         //  with the multilinear hat kernel on the cell centres; the part
         //  that would land on a missing or wholly solid cell goes to own
-        inline void deposit
+        static inline void deposit
         (
+            const kernelStencil& k,
             const point& x,
             const label own,
             const scalar w,
-            const scalarField& cellFraction,
-            scalarField& target
-        ) const;
+            scalar* target
+        );
 
         //- Level set of each cell from its filling (cut cells the kernel
         //  barely reaches: GREAT until extendLevelSet)

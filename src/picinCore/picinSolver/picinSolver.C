@@ -1000,8 +1000,9 @@ void Foam::picinSolver::gridToParticle()
     // The particles' velocities at the start of the step, for a redo
     if (adjustTimeStep_)
     {
+        // (APIC's affine matrices are not kept: the transfer makes them
+        // anew from the grid, whatever they were)
         uStart_ = particles_.u();
-        if (particles_.affine()) CStart_ = particles_.C();
     }
     transferToParticles();
 
@@ -1033,7 +1034,6 @@ void Foam::picinSolver::gridToParticle()
         ++nRedos_;
 
         particles_.u() = uStart_;
-        if (particles_.affine()) particles_.C() = CStart_;
         shortenStep(dtNew);
         lastDeltaT_ = lastDeltaTStart_;
         stopClock(TRANSFER);

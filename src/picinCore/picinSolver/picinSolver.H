@@ -274,10 +274,9 @@ private:
         bool courantWarned_;
 
         //- At the start of the step, for a step taken again shorter: the
-        //  particles' velocities (and affine matrices), the time, the last
+        //  particles' velocities, the time, the last
         //  time step and Time's write interval index
         DynamicList<vector> uStart_;
-        DynamicList<tensor> CStart_;
         scalar timeStart_;
         scalar lastDeltaTStart_;
         label writeIndexStart_;

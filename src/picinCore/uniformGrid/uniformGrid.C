@@ -23,24 +23,40 @@ namespace Foam
 static const char* dirName[3] = {"x", "y", "z"};
 
 
+namespace Foam
+{
+
+//- A face normal this close to an axis (1 - |n_d|) is along it: blockMesh
+//  writes axis-aligned faces to round-off, a mesh rotated by 0.1 degrees
+//  is off by 1.5e-6
+static const scalar axisTol = 1e-6;
+
+//- The extent over the spacing is a whole number of cells to this relative
+//  tolerance (points written with 6 significant digits)
+static const scalar wholeTol = 1e-4;
+
+//- A cell centre lies on the grid to this fraction of a cell
+static const scalar centreTol = 1e-3;
+
+} // End namespace Foam
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::uniformGrid::calcGeometry()
+void Foam::uniformGrid::checkAxisAligned() const
 {
+    // Every face normal along an axis
     const fileName meshDir
     (
         mesh_.time().path()/mesh_.facesInstance()/mesh_.meshDir()
     );
-    const pointField& pts = mesh_.points();
     const vectorField& Sf = mesh_.faceAreas();
     const scalarField magSf(mag(Sf));
-
-    // 1. Every face normal along an axis
     forAll(Sf, facei)
     {
         const vector n(Sf[facei]/magSf[facei]);
         const vector an(cmptMag(n));
-        if (cmptMax(an) < 1 - 1e-6)
+        if (cmptMax(an) < 1 - axisTol)
         {
             FatalErrorInFunction
                 << "Mesh " << meshDir << " is not axis-aligned:"
@@ -51,8 +67,17 @@ void Foam::uniformGrid::calcGeometry()
                 << exit(FatalError);
         }
     }
+}
 
-    // 2. Empty direction from empty patches
+
+void Foam::uniformGrid::calcEmptyDirection()
+{
+    // The empty direction from the empty patches; patches picinFoam cannot
+    // treat are refused
+    const fileName meshDir
+    (
+        mesh_.time().path()/mesh_.facesInstance()/mesh_.meshDir()
+    );
     const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
     emptyDir_ = -1;
     forAll(pbm, patchi)
@@ -101,12 +126,19 @@ void Foam::uniformGrid::calcGeometry()
         solved_[d] = (label(d) != emptyDir_);
         if (solved_[d]) ++nDim_;
     }
+}
 
-    // 3. Cell sizes: the extent of each cell's points
+
+void Foam::uniformGrid::calcSpacing()
+{
+    // Cell sizes: the extent of each cell's points, one per direction
+    const fileName meshDir
+    (
+        mesh_.time().path()/mesh_.facesInstance()/mesh_.meshDir()
+    );
+    const pointField& pts = mesh_.points();
     vector hMin(vector::uniform(GREAT));
     vector hMax(vector::uniform(-GREAT));
-    labelVector cMin(labelVector::uniform(labelMax));
-    labelVector cMax(labelVector::uniform(labelMin));
     label worstCell[3] = {-1, -1, -1};
     label bestCell[3] = {-1, -1, -1};
 
@@ -165,8 +197,13 @@ void Foam::uniformGrid::calcGeometry()
     }
     h_ = 0.5*(hMinG + hMaxG);
     rh_ = cmptDivide(vector::one, h_);
+}
 
-    // 4. Global box
+
+void Foam::uniformGrid::calcGlobalBox()
+{
+    // The global box: origin and whole numbers of cells
+    const pointField& pts = mesh_.points();
     const point lo(gMin(pts));
     const point hi(gMax(pts));
     origin_ = lo;
@@ -174,7 +211,7 @@ void Foam::uniformGrid::calcGeometry()
     {
         const scalar nReal = (hi[d] - lo[d])*rh_[d];
         globalN_[d] = label(nReal + 0.5);
-        if (mag(nReal - globalN_[d]) > 1e-4*max(scalar(1), nReal))
+        if (mag(nReal - globalN_[d]) > wholeTol*max(scalar(1), nReal))
         {
             FatalErrorInFunction
                 << "Mesh extent in " << dirName[d] << " (" << hi[d] - lo[d]
@@ -189,8 +226,14 @@ void Foam::uniformGrid::calcGeometry()
             << " must be one cell thick, found " << globalN_[emptyDir_]
             << " cells" << exit(FatalError);
     }
+}
 
-    // 5. Local box from the local cell centres
+
+void Foam::uniformGrid::calcLocalBox()
+{
+    // The local box from the local cell centres, each on the grid
+    labelVector cMin(labelVector::uniform(labelMax));
+    labelVector cMax(labelVector::uniform(labelMin));
     const vectorField& C = mesh_.cellCentres();
     forAll(C, celli)
     {
@@ -198,7 +241,7 @@ void Foam::uniformGrid::calcGeometry()
         {
             const scalar s = (C[celli][d] - origin_[d])*rh_[d] - 0.5;
             const label i = label(floor(s + 0.5));
-            if (mag(s - i) > 1e-3)
+            if (mag(s - i) > centreTol)
             {
                 FatalErrorInFunction
                     << "Cell " << celli << " centre " << C[celli]
@@ -217,6 +260,16 @@ void Foam::uniformGrid::calcGeometry()
     }
     offset_ = cMin;
     n_ = cMax - cMin + labelVector::one;
+}
+
+
+void Foam::uniformGrid::calcGeometry()
+{
+    checkAxisAligned();
+    calcEmptyDirection();
+    calcSpacing();
+    calcGlobalBox();
+    calcLocalBox();
 }
 
 

@@ -114,6 +114,21 @@ class uniformGrid
         //- Find origin, spacing and counts; refuse non-uniform meshes
         void calcGeometry();
 
+        //- Refuse faces not normal to an axis
+        void checkAxisAligned() const;
+
+        //- The empty direction (2D), refusing wedge and cyclic patches
+        void calcEmptyDirection();
+
+        //- The uniform spacing per direction; refuse graded meshes
+        void calcSpacing();
+
+        //- Origin and cell counts of the global grid
+        void calcGlobalBox();
+
+        //- The local box (this processor's cells) in the global grid
+        void calcLocalBox();
+
         //- Fill the cell and face maps
         void calcAddressing();
 

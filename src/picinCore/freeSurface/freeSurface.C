@@ -29,8 +29,14 @@ static const label referenceSamples3D = 8;
 //  (in cells' volume); below, the kernel barely reaches its fluid
 static const scalar minReferenceWeight = 0.1;
 
-//- A cut cell whose uncut neighbours put it deeper than this share of a
-//  cell under the surface is liquid whatever its own particles say
+//- ... and when at least this share of it is fluid: a smaller cut cell
+//  holds too few particles for its filling to mean anything (one with 8%
+//  fluid on a 1:20 slope read half full, so air 0.34 m under the surface,
+//  and its ghost-fluid faces threw water at 1.7 m/s)
+static const scalar minRatioFraction = 0.5;
+
+//- A cut cell whose neighbours put it deeper than this share of a cell
+//  under the surface is liquid whatever its own particles say
 static const scalar deepFraction = 0.25;
 
 
@@ -309,7 +315,14 @@ void Foam::freeSurface::levelSetCells()
         // extendLevelSet (GREAT until then)
         const bool near = ref && nearSolid_[c];
         const bool cut = cf[c] > 0 && cf[c] < 1;
-        if (cut && !(near && refDeposit_[c] >= minReferenceWeight))
+        if
+        (
+            cut
+         && !(
+                near && refDeposit_[c] >= minReferenceWeight
+             && cf[c] >= minRatioFraction
+            )
+        )
         {
             phi_[c] = GREAT;
         }
@@ -327,17 +340,21 @@ void Foam::freeSurface::levelSetCells()
 
 void Foam::freeSurface::extendLevelSet(const faceVelocity* U)
 {
-    // Cut cells that the kernel barely reaches, and those that their uncut
-    // face neighbours put under water, take the neighbours' level set,
-    // weighted by the open fraction of the face between them. (Tried
-    // instead: a least-squares plane through the level set of the open
-    // water within two cells; at a steep beach and a tilted box piercing
-    // still water it stirred the water at 3-26 mm/s, against 2 mm/s.)
+    // Cut cells that their particles cannot tell (GREAT), and those that
+    // their face neighbours put under water, take the neighbours' level
+    // set, weighted by the open fraction of the face between them: the
+    // neighbours with a level set of their own (uncut cells, and cut cells
+    // that are mostly fluid). (Tried instead: a least-squares plane
+    // through the level set of the open water within two cells; at a
+    // steep beach and a tilted box piercing still water it stirred the
+    // water at 3-26 mm/s, against 2 mm/s.)
     const scalarField& cf = *cellFraction_;
     const labelVector n(grid_.n());
     const label stride[3] = {1, n.x(), n.x()*n.y()};
     const scalar h = cmptMin(grid_.spacing());
 
+    DynamicList<labelPair> cellsSet;
+    DynamicList<scalar> values;
     forAll(alpha_, c)
     {
         if (!(cf[c] > 0 && cf[c] < 1)) continue;
@@ -348,13 +365,13 @@ void Foam::freeSurface::extendLevelSet(const faceVelocity* U)
             if (!grid_.solved(d)) continue;
             const label s = stride[d];
             const scalarField& A = U->open(d);
-            if (ijk[d] > 0 && cf[c - s] >= 1)
+            if (ijk[d] > 0 && cf[c - s] > 0 && phi_[c - s] < GREAT)
             {
                 const scalar w = A[grid_.faceIndex(d, ijk)];
                 sw += w;
                 sphi += w*phi_[c - s];
             }
-            if (ijk[d] < n[d] - 1 && cf[c + s] >= 1)
+            if (ijk[d] < n[d] - 1 && cf[c + s] > 0 && phi_[c + s] < GREAT)
             {
                 labelVector hi(ijk);
                 hi[d] += 1;
@@ -372,12 +389,18 @@ void Foam::freeSurface::extendLevelSet(const faceVelocity* U)
             // them at 9 m/s. (At a water line the neighbours' mean is no
             // guide: a cut cell above the water took -h/200 from a water
             // cell below and an air cell beside it.)
-            phi_[c] = sphi/sw;
+            cellsSet.append(labelPair(c, 0));
+            values.append(sphi/sw);
         }
         else if (phi_[c] == GREAT)
         {
-            phi_[c] = levelSet(alpha_[c], h);
+            cellsSet.append(labelPair(c, 0));
+            values.append(levelSet(alpha_[c], h));
         }
+    }
+    forAll(cellsSet, i)
+    {
+        phi_[cellsSet[i].first()] = values[i];
     }
 }
 

@@ -33,7 +33,7 @@ static const scalar minReferenceWeight = 0.1;
 //  holds too few particles for its filling to mean anything (one with 8%
 //  fluid on a 1:20 slope read half full, so air 0.34 m under the surface,
 //  and its ghost-fluid faces threw water at 1.7 m/s)
-static const scalar minRatioFraction = 0.5;
+static const scalar minRatioFraction = 0.25;
 
 //- A cut cell whose neighbours put it deeper than this share of a cell
 //  under the surface is liquid whatever its own particles say

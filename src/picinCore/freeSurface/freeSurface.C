@@ -353,8 +353,11 @@ void Foam::freeSurface::extendLevelSet(const faceVelocity* U)
     const label stride[3] = {1, n.x(), n.x()*n.y()};
     const scalar h = cmptMin(grid_.spacing());
 
-    DynamicList<labelPair> cellsSet;
-    DynamicList<scalar> values;
+    // Set after the pass, so that no cell reads a neighbour set in it
+    DynamicList<label>& cellsSet = extendCells_;
+    DynamicList<scalar>& values = extendValues_;
+    cellsSet.clear();
+    values.clear();
     forAll(alpha_, c)
     {
         if (!(cf[c] > 0 && cf[c] < 1)) continue;
@@ -389,18 +392,18 @@ void Foam::freeSurface::extendLevelSet(const faceVelocity* U)
             // them at 9 m/s. (At a water line the neighbours' mean is no
             // guide: a cut cell above the water took -h/200 from a water
             // cell below and an air cell beside it.)
-            cellsSet.append(labelPair(c, 0));
+            cellsSet.append(c);
             values.append(sphi/sw);
         }
         else if (phi_[c] == GREAT)
         {
-            cellsSet.append(labelPair(c, 0));
+            cellsSet.append(c);
             values.append(levelSet(alpha_[c], h));
         }
     }
     forAll(cellsSet, i)
     {
-        phi_[cellsSet[i].first()] = values[i];
+        phi_[cellsSet[i]] = values[i];
     }
 }
 

@@ -110,6 +110,11 @@ class freeSurface
         //- Scratch deposit of the reference lattice
         scalarField refDeposit_;
 
+        //- Scratch of extendLevelSet: the cut cells it sets and their
+        //  level set (kept: no allocation per step)
+        DynamicList<label> extendCells_;
+        DynamicList<scalar> extendValues_;
+
 
     // Private Member Functions
 

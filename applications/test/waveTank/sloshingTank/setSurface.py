@@ -2,13 +2,16 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Write 0/alpha.water for a surface eta = a cos(pi x/L) above depth h on the
 uniform nx x nz grid of system/blockMeshDict (cell fraction of water by the
-exact area under the surface in each cell)."""
+exact area under the surface in each cell).
+
+    setSurface.py [h [a [nx nz]]]    (defaults 1.0 0.02 100 60)"""
 import sys
 import numpy as np
 
-L, Hbox, nx, nz = 2.0, 1.2, 100, 60
+L, Hbox = 2.0, 1.2
 h = float(sys.argv[1]) if len(sys.argv) > 1 else 1.0
 a = float(sys.argv[2]) if len(sys.argv) > 2 else 0.02
+nx, nz = (int(sys.argv[3]), int(sys.argv[4])) if len(sys.argv) > 4 else (100, 60)
 dx, dz = L/nx, Hbox/nz
 alpha = np.zeros((nz, nx))
 for i in range(nx):

@@ -37,23 +37,12 @@ Foam::faceVelocity::faceVelocity(const solidGeometry& solids)
         }
     }
     corners_.transfer(cs);
-    nCorners_ = corners_.size();
 
-    label k = 0;
-    dims_ = -1;
     for (direction d = 0; d < 3; ++d)
     {
-        if (grid_.solved(d)) dims_[k++] = d;
-    }
-    for (direction d = 0; d < 3; ++d)
-    {
-        cornerOffset_[d] = 0;
-        if (!grid_.solved(d)) continue;
-        const labelVector nf(grid_.nFaces(d));
-        forAll(corners_, ci)
+        if (grid_.solved(d))
         {
-            const labelVector& c = corners_[ci];
-            cornerOffset_[d][ci] = c.x() + nf.x()*(c.y() + nf.y()*c.z());
+            stencil_[d] = gridStencil::faces(grid_, d);
         }
     }
 }

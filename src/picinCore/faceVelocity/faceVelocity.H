@@ -32,6 +32,7 @@ SourceFiles
 #define faceVelocity_H
 
 #include "uniformGrid.H"
+#include "gridStencil.H"
 #include "solidGeometry.H"
 #include "volFields.H"
 
@@ -62,17 +63,11 @@ class faceVelocity
         //- Known value
         FixedList<List<bool>, 3> valid_;
 
-        //- Offsets of the 2^nDim stencil corners
+        //- Offsets of the 2^nDim stencil corners, per direction
         List<labelVector> corners_;
 
-        //- Number of stencil corners (4 in 2D, 8 in 3D)
-        label nCorners_;
-
-        //- The solved directions, in order
-        FixedList<label, 3> dims_;
-
-        //- Flat index offsets of the corners, per face direction
-        FixedList<FixedList<label, 8>, 3> cornerOffset_;
+        //- The interpolation stencil of the faces of each direction
+        FixedList<gridStencil, 3> stencil_;
 
         //- Work lists for extrapolation
         labelList front_;
@@ -120,13 +115,19 @@ public:
             return solids_.cellFraction();
         }
 
-        //- Number of stencil corners
-        label nCorners() const { return nCorners_; }
+        //- Number of stencil corners (4 in 2D, 8 in 3D)
+        label nCorners() const { return corners_.size(); }
 
         //- Flat offsets of the stencil corners of direction d
-        const FixedList<label, 8>& cornerOffsets(const direction d) const
+        const label* cornerOffsets(const direction d) const
         {
-            return cornerOffset_[d];
+            return stencil_[d].offsets();
+        }
+
+        //- The interpolation stencil of the d-component
+        const gridStencil& stencil(const direction d) const
+        {
+            return stencil_[d];
         }
 
         //- Stencil of the d-component at p: flat index of the lower
@@ -194,26 +195,7 @@ inline label faceVelocity::stencil
     scalar* w
 ) const
 {
-    const point o(grid_.localOrigin());
-    const vector& rh = grid_.rSpacing();
-    const labelVector nf(grid_.nFaces(d));
-
-    scalar f[3] = {0, 0, 0};
-    label b[3] = {0, 0, 0};
-    for (label k = 0; k < grid_.nDim(); ++k)
-    {
-        const label e = dims_[k];
-        const scalar s = (p[e] - o[e])*rh[e] - (label(d) == e ? 0 : 0.5);
-        const label nMax = nf[e] - 2;
-        label bi = label(floor(s));
-        bi = bi < 0 ? 0 : (bi > nMax ? nMax : bi);
-        scalar fi = s - bi;
-        f[k] = fi < 0 ? 0 : (fi > 1 ? 1 : fi);
-        b[e] = bi;
-    }
-
-    uniformGrid::multilinearWeights(grid_.nDim(), f, w);
-    return b[0] + nf.x()*(b[1] + nf.y()*b[2]);
+    return stencil_[d].weights(p, w);
 }
 
 
@@ -225,14 +207,14 @@ inline vector faceVelocity::interpolate
 {
     vector result(Zero);
     scalar w[8];
-    for (label k = 0; k < grid_.nDim(); ++k)
+    for (direction d = 0; d < 3; ++d)
     {
-        const label d = dims_[k];
-        const label base = stencil(d, p, w);
-        const scalar* ud = fu[d].cdata() + base;
-        const FixedList<label, 8>& off = cornerOffset_[d];
+        const gridStencil& st = stencil_[d];
+        if (!st.nDim()) continue;
+        const scalar* ud = fu[d].cdata() + st.weights(p, w);
+        const label* off = st.offsets();
         scalar s = 0;
-        for (label c = 0; c < nCorners_; ++c)
+        for (label c = 0; c < st.nCorners(); ++c)
         {
             s += w[c]*ud[off[c]];
         }

@@ -65,22 +65,8 @@ Foam::freeSurface::freeSurface(const uniformGrid& grid, const dictionary& dict)
     nLiquid_(0),
     nPerCell_(1),
     cellFraction_(nullptr),
-    nCorners_(grid.nDim() == 3 ? 8 : 4)
+    cellStencil_(gridStencil::cells(grid))
 {
-    const labelVector n(grid_.n());
-    const label stride[3] = {1, n.x(), n.x()*n.y()};
-    label k = 0;
-    for (direction d = 0; d < 3; ++d)
-    {
-        dims_[d] = d;
-        if (grid_.solved(d)) dims_[k++] = d;
-    }
-    for (label ci = 0; ci < nCorners_; ++ci)
-    {
-        cornerOffset_[ci] =
-            (ci & 1)*stride[dims_[0]] + ((ci >> 1) & 1)*stride[dims_[1]]
-          + (grid_.nDim() == 3 ? ((ci >> 2) & 1)*stride[dims_[2]] : 0);
-    }
 
     if (thetaMin_ <= 0 || thetaMin_ > 0.5)
     {
@@ -101,25 +87,8 @@ Foam::freeSurface::kernelStencil Foam::freeSurface::stencil
 ) const
 {
     kernelStencil k;
-    const labelVector n(grid_.n());
-    const label stride[3] = {1, n.x(), n.x()*n.y()};
-    const point o(grid_.localOrigin());
-    k.nDim = grid_.nDim();
-    k.nCorners = nCorners_;
-    for (label d = 0; d < 3; ++d)
-    {
-        const label e = dims_[d];
-        k.dim[d] = e;
-        k.nMax[d] = n[e] - 2;
-        k.stride[d] = stride[e];
-        k.origin[d] = o[e];
-        k.rh[d] = grid_.rSpacing()[e];
-    }
-    for (label c = 0; c < 8; ++c)
-    {
-        k.offset[c] = c < nCorners_ ? cornerOffset_[c] : 0;
-    }
-    k.cells = grid_.cellLabels().cdata();
+    k.cells = cellStencil_;
+    k.cellLabels = grid_.cellLabels().cdata();
     k.fraction = cellFraction.cdata();
     return k;
 }
@@ -138,24 +107,14 @@ inline void Foam::freeSurface::deposit
     // cell that does not exist, or lies wholly in a solid, goes to the
     // point's own cell: next to a wall on a grid line a regular lattice
     // then still gives alpha = 1
-    scalar f[3] = {0, 0, 0};
-    label base = 0;
-    for (label d = 0; d < k.nDim; ++d)
-    {
-        const scalar se = (x[k.dim[d]] - k.origin[d])*k.rh[d] - 0.5;
-        label b = label(floor(se));
-        b = b < 0 ? 0 : (b > k.nMax[d] ? k.nMax[d] : b);
-        const scalar fe = se - b;
-        f[d] = fe < 0 ? 0 : (fe > 1 ? 1 : fe);
-        base += b*k.stride[d];
-    }
     scalar w[8];
-    uniformGrid::multilinearWeights(k.nDim, f, w);
+    const label base = k.cells.weights(x, w);
+    const label* off = k.cells.offsets();
     scalar lost = 0;
-    for (label c = 0; c < k.nCorners; ++c)
+    for (label c = 0; c < k.cells.nCorners(); ++c)
     {
-        const label idx = base + k.offset[c];
-        if (k.cells[idx] >= 0 && k.fraction[idx] > 0)
+        const label idx = base + off[c];
+        if (k.cellLabels[idx] >= 0 && k.fraction[idx] > 0)
         {
             target[idx] += w0*w[c];
         }
@@ -508,9 +467,14 @@ Foam::scalar Foam::freeSurface::columnDepth
     const labelVector n(grid_.n());
     const scalar hUp = grid_.spacing()[up];
 
-    labelVector b;
-    vector f;
-    grid_.cellStencil(p, b, f);
+    // The lower column and the fractions per direction
+    scalar fk[3] = {0, 0, 0};
+    const labelVector b(grid_.ijk(cellStencil_.locate(p, fk)));
+    vector f(Zero);
+    for (label k = 0; k < cellStencil_.nDim(); ++k)
+    {
+        f[cellStencil_.dim(k)] = fk[k];
+    }
 
     // Horizontal directions: multilinear weights of the 1, 2 or 4 columns
     scalar depth = 0;

@@ -47,6 +47,7 @@ SourceFiles
 #define freeSurface_H
 
 #include "uniformGrid.H"
+#include "gridStencil.H"
 #include "volFields.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -96,10 +97,8 @@ class freeSurface
         //- Cell fluid fractions of the last update
         const scalarField* cellFraction_;
 
-        //- Kernel stencil: solved directions, corner offsets, corners
-        label dims_[3];
-        label cornerOffset_[8];
-        label nCorners_;
+        //- The deposit's stencil on the cell centres
+        gridStencil cellStencil_;
 
         //- Cells whose kernel block (3^nDim) holds a solid boundary cell
         List<bool> nearSolid_;
@@ -118,21 +117,15 @@ class freeSurface
 
     // Private Member Functions
 
-        //- What the kernel deposit needs, per solved direction k, held in
-        //  one local so that the compiler keeps it in registers over the
-        //  particle loop (read through the grid, it was reloaded for each
-        //  particle: the stores to the deposit may alias it)
+        //- What the kernel deposit needs (the cell stencil, the cells and
+        //  their fluid fractions) held in one local, so that the compiler
+        //  keeps it in registers over the particle loop (read through the
+        //  grid, it was reloaded for each particle: the stores to the
+        //  deposit may alias it)
         struct kernelStencil
         {
-            label nDim;
-            label nCorners;
-            label dim[3];
-            label nMax[3];
-            label stride[3];
-            scalar origin[3];
-            scalar rh[3];
-            label offset[8];
-            const label* cells;
+            gridStencil cells;
+            const label* cellLabels;
             const scalar* fraction;
         };
 

@@ -50,47 +50,27 @@ void Foam::particleTransfers::APIC::gridToParticle
     const DynamicList<point>& x = particles.x();
     DynamicList<vector>& up = particles.u();
     DynamicList<tensor>& C = particles.C();
-    const List<labelVector>& corners = U.corners();
-    const vector& rh = grid_.rSpacing();
+    const label nC = U.nCorners();
+    scalar w[8];
+    vector gradW[8];
 
     forAll(x, i)
     {
         vector u(Zero);
         tensor Cp(Zero);
-        labelVector b;
-        vector f;
         for (direction d = 0; d < 3; ++d)
         {
             if (!grid_.solved(d)) continue;
-            grid_.faceStencil(d, x[i], b, f);
-            const scalarField& ud = U.u(d);
-            const labelVector nf(grid_.nFaces(d));
+            const scalar* ud =
+                U.u(d).cdata() + U.stencil(d).weights(x[i], w, gradW);
+            const label* off = U.cornerOffsets(d);
             scalar s = 0;
             vector g(Zero);
-            forAll(corners, ci)
+            for (label c = 0; c < nC; ++c)
             {
-                const labelVector& c = corners[ci];
-                const scalar wx = c.x() ? f.x() : 1 - f.x();
-                const scalar wy = c.y() ? f.y() : 1 - f.y();
-                const scalar wz = c.z() ? f.z() : 1 - f.z();
-                const label idx =
-                    (b.x() + c.x())
-                  + nf.x()*((b.y() + c.y()) + nf.y()*(b.z() + c.z()));
-                const scalar v = ud[idx];
-                s += wx*wy*wz*v;
-                // Gradient of the multilinear weight
-                if (grid_.solved(0))
-                {
-                    g.x() += (c.x() ? rh.x() : -rh.x())*wy*wz*v;
-                }
-                if (grid_.solved(1))
-                {
-                    g.y() += (c.y() ? rh.y() : -rh.y())*wx*wz*v;
-                }
-                if (grid_.solved(2))
-                {
-                    g.z() += (c.z() ? rh.z() : -rh.z())*wx*wy*v;
-                }
+                const scalar v = ud[off[c]];
+                s += w[c]*v;
+                g += gradW[c]*v;
             }
             u[d] = s;
             // Row d of C

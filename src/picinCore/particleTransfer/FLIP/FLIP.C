@@ -71,7 +71,7 @@ void Foam::particleTransfers::FLIP::gridToParticle
             if (!grid.solved(d)) continue;
             // One stencil for the new and the old field
             const label base = U.stencil(d, x[i], w);
-            const FixedList<label, 8>& off = U.cornerOffsets(d);
+            const label* off = U.cornerOffsets(d);
             const scalar* un = uNew[d].cdata() + base;
             const scalar* uo = uOld[d].cdata() + base;
             scalar sn = 0, so = 0;

@@ -108,7 +108,7 @@ void Foam::particleTransfer::gather
 
         scalar* ud = U.u(d).data();
         scalar* wd = U.weight(d).data();
-        const FixedList<label, 8>& off = U.cornerOffsets(d);
+        const label* off = U.cornerOffsets(d);
 
         if (!affine)
         {

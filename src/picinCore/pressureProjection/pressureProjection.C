@@ -10,6 +10,16 @@ License
 #include "pressureProjection.H"
 #include "lduPrimitiveMesh.H"
 
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    //- Relative tolerance of the density correction's solve when
+    //  fvSolution has no entry for q: a correction relaxed by a few percent
+    //  per step needs no tighter solve
+    static const scalar densityRelTol = 0.05;
+}
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::pressureProjection::pressureProjection(const uniformGrid& grid)
@@ -234,7 +244,8 @@ Foam::solverPerformance Foam::pressureProjection::solveMatrix
 (
     fvScalarMatrix& eqn,
     const volScalarField& psi,
-    const word& fallback
+    const word& fallback,
+    const scalar minRelTol
 ) const
 {
     const fvMesh& mesh = grid_.mesh();
@@ -243,12 +254,25 @@ Foam::solverPerformance Foam::pressureProjection::solveMatrix
     // (picinFoam's p), else p_rgh (an interFoam case)
     const dictionary& solvers = mesh.solutionDict().subDict("solvers");
     word solverName(psi.name());
-    if (!solvers.found(solverName))
+    dictionary settings;
+    if (solvers.found(solverName))
+    {
+        settings = mesh.solverDict(solverName);
+    }
+    else
     {
         if (solvers.found(fallback)) solverName = fallback;
         else if (solvers.found("p_rgh")) solverName = "p_rgh";
+        settings = mesh.solverDict(solverName);
+        if (minRelTol > 0)
+        {
+            settings.set
+            (
+                "relTol",
+                max(settings.getOrDefault<scalar>("relTol", 0), minRelTol)
+            );
+        }
     }
-    const dictionary& settings = mesh.solverDict(solverName);
     solverPerformance perf =
         settings.get<word>("solver") == "GAMG" || Pstream::parRun()
       ? eqn.solve(settings)
@@ -428,21 +452,11 @@ Foam::solverPerformance Foam::pressureProjection::solveDensity
     assemble(qEqn, D, surface);
 
     // A correction needs no tight convergence: unless fvSolution has an
-    // entry for q, the settings of p with relTol 0.05
-    const fvMesh& mesh = grid_.mesh();
-    const dictionary& solvers = mesh.solutionDict().subDict("solvers");
-    solverPerformance perf;
-    if (solvers.found(q.name()))
-    {
-        perf = solveMatrix(qEqn, q, "p");
-    }
-    else
-    {
-        const word pName(solvers.found("p") ? "p" : "p_rgh");
-        dictionary settings(mesh.solverDict(pName));
-        settings.set("relTol", max(settings.getOrDefault<scalar>("relTol", 0), 0.05));
-        perf = qEqn.solve(settings);
-    }
+    // entry for q, the settings of p with relTol densityRelTol. On the
+    // liquid rows like p: tutorials/damBreak spent more on this solve over
+    // the whole mesh than on the pressure
+    const solverPerformance perf =
+        solveMatrix(qEqn, q, "p", densityRelTol);
 
     // D holds the displacement grad(q): u - (-1) grad(q) from zero
     for (direction d = 0; d < 3; ++d)

@@ -102,8 +102,6 @@ public:
             const freeSurface& surface
         ) const;
 
-        //- Solve with the settings of psi (or fallback) in fvSolution;
-        //  FatalError on a non-finite solution
         //- Solve the coupled rows only (the liquid with a liquid
         //  neighbour) with the solver of settings; every other row has its
         //  diagonal only and is solved as it stands. The air and the solid
@@ -115,11 +113,16 @@ public:
             const dictionary& settings
         ) const;
 
+        //- Solve with the settings of psi in fvSolution, else those of
+        //  fallback (else p_rgh) with relTol at least minRelTol; on the
+        //  liquid rows (solveLiquid) unless the solver is GAMG or the run
+        //  parallel. FatalError on a non-finite solution
         solverPerformance solveMatrix
         (
             fvScalarMatrix& eqn,
             const volScalarField& psi,
-            const word& fallback
+            const word& fallback,
+            const scalar minRelTol = 0
         ) const;
 
         //- u -= factor grad(psi) on the open faces next to liquid (ghost

@@ -502,6 +502,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     U_(solids_),
     surface_(grid_, *this),
     projection_(grid_),
+    viscous_(grid_, *this),
     transfer_(particleTransfer::New(grid_, *this)),
     Uc_
     (
@@ -676,6 +677,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     check.add(picinParticles::keywords());
     check.add(freeSurface::keywords());
     check.add(particleTransfer::keywords());
+    check.add(viscousDiffusion::keywords());
     check.warn();
 
     initParticles();
@@ -1050,11 +1052,11 @@ void Foam::picinSolver::applyForces()
         (centredKick_ && lastDeltaT_ > 0) ? 0.5*(lastDeltaT_ + dt) : dt;
     lastDeltaT_ = dt;
     U_.addAcceleration(g_, kickDeltaT_);
-    if (nu_ > 0)
-    {
-        U_.diffuse(nu_, kickDeltaT_);
-    }
     stopClock(OTHER);
+
+    startClock();
+    viscous_.apply(U_, nu_, kickDeltaT_);
+    stopClock(VISCOSITY);
 }
 
 
@@ -1513,7 +1515,7 @@ void Foam::picinSolver::writeCost(Ostream& os) const
     static const char* names[NPHASES] =
         {
             "transfer", "surface", "pressure", "advection",
-            "density correction", "other"
+            "density correction", "viscosity", "other"
         };
 
     double total = 0;
@@ -1534,6 +1536,14 @@ void Foam::picinSolver::writeCost(Ostream& os) const
     os  << "    particle work (transfer + surface + advection): "
         << 1e9*particleWork/max(particleSteps_, 1.0)
         << " ns per particle-step" << nl;
+    if (nu_ > 0)
+    {
+        os  << "    viscous term: " << viscous_.nExplicit()
+            << " explicit steps, " << viscous_.nImplicit()
+            << " implicit solves (viscousScheme "
+            << viscousDiffusion::schemeNames[viscous_.schemeType()] << ")"
+            << nl;
+    }
 }
 
 

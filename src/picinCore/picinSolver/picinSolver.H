@@ -118,6 +118,7 @@ SourceFiles
 #include "picinParticles.H"
 #include "freeSurface.H"
 #include "pressureProjection.H"
+#include "viscousDiffusion.H"
 #include "particleTransfer.H"
 #include "picinModel.H"
 #include "rigidBodies.H"
@@ -144,7 +145,8 @@ public:
     //- Phases of a step whose cost is reported
     enum phase
     {
-        TRANSFER, SURFACE, PRESSURE, ADVECTION, DENSITY, OTHER, NPHASES
+        TRANSFER, SURFACE, PRESSURE, ADVECTION, DENSITY, VISCOSITY, OTHER,
+        NPHASES
     };
 
 
@@ -239,6 +241,9 @@ private:
 
         //- Pressure projection
         pressureProjection projection_;
+
+        //- The viscous term
+        viscousDiffusion viscous_;
 
         //- Transfer scheme
         autoPtr<particleTransfer> transfer_;

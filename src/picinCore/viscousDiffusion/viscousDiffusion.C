@@ -24,6 +24,15 @@ Foam::viscousDiffusion::schemeNames
 
 namespace Foam
 {
+    //- Explicit sub-steps up to which the automatic choice stays explicit:
+    //  the 3D shear decay of applications/test/viscosity (nu = 1 m2/s,
+    //  0.025 m cells, 0.002 s steps) costs the same with 39 explicit
+    //  sub-steps as with one implicit solve per component (18.9% of the
+    //  step each, 2026-12-15); the solve grows as the square root of the
+    //  sub-steps, the sub-steps linearly, and the sub-stepped scheme is the
+    //  more accurate in time (0.4% against 0.8% of the amplitude in 2D)
+    static const label maxAutoSubSteps = 32;
+
     //- Tolerance of the implicit solve without an fvSolution entry for U:
     //  the velocities are of order 1 m/s, so 1e-10 m/s is round-off next
     //  to the step's change
@@ -185,7 +194,7 @@ void Foam::viscousDiffusion::apply
 
     const bool implicit =
         scheme_ == scheme::IMPLICIT
-     || (scheme_ == scheme::AUTO && explicitSubSteps(nu, dt) > 1);
+     || (scheme_ == scheme::AUTO && explicitSubSteps(nu, dt) > maxAutoSubSteps);
 
     if (!implicit)
     {

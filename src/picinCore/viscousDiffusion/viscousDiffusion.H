@@ -22,11 +22,12 @@ Description
       solve per component on the valid faces (an lduMatrix of their own,
       solved by the settings of U in system/fvSolution, else PCG with DIC
       to a tolerance of 1e-10).
-    `auto` (the default) takes the explicit scheme while a single step is
-    stable, the implicit one beyond: with water's nu = 1e-6 m2/s the
-    explicit step is a single sweep, cheaper than any solve; a viscous
-    liquid (nu = 1 m2/s at h = 0.05 m in 3D: some 100 sub-steps of the
-    flow step) takes one solve per component.
+    `auto` (the default) takes the explicit scheme up to 32 sub-steps and
+    the implicit one beyond: on the 3D shear decay of
+    applications/test/viscosity (nu = 1 m2/s, 0.025 m cells, 0.002 s
+    steps: 39 sub-steps) both cost the same, and with water's
+    nu = 1e-6 m2/s the explicit step is a single sweep, far cheaper than
+    any solve.
 
     Cost: nothing when nu = 0. The implicit scheme builds its addressing
     every step (it follows the valid faces).

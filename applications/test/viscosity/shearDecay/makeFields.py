@@ -35,20 +35,22 @@ u_y = np.where(yc < h, U0*np.cos(np.pi*yc/h), 0.0)
 alpha = np.tile(np.repeat(alpha_y, nx), nz)
 ux = np.tile(np.repeat(u_y, nx), nz)
 
-with open("0/alpha.water", "w") as f:
-    f.write(HEADER % ("volScalarField", "alpha.water"))
-    f.write("dimensions [0 0 0 0 0 0 0];\n")
-    f.write("internalField nonuniform List<scalar>\n%d\n(\n" % alpha.size)
-    f.write("\n".join("%.10g" % a for a in alpha))
-    f.write("\n);\nboundaryField\n{\n    walls { type zeroGradient; }\n"
-            "    frontAndBack { type %s; }\n}\n"
-            % ("empty" if front == "empty" else "zeroGradient"))
 
-with open("0/U", "w") as f:
-    f.write(HEADER % ("volVectorField", "U"))
-    f.write("dimensions [0 1 -1 0 0 0 0];\n")
-    f.write("internalField nonuniform List<vector>\n%d\n(\n" % ux.size)
-    f.write("\n".join("(%.10g 0 0)" % u for u in ux))
-    f.write("\n);\nboundaryField\n{\n    walls { type slip; }\n"
-            "    frontAndBack { type %s; }\n}\n"
-            % ("empty" if front == "empty" else "slip"))
+
+def write(name, cls, dims, kind, values, walls, front):
+    """One field of the start time: internal values, walls, frontAndBack"""
+    with open("0/" + name, "w") as f:
+        f.write(HEADER % (cls, name))
+        f.write("dimensions %s;\n" % dims)
+        f.write("internalField nonuniform List<%s>\n%d\n(\n"
+                % (kind, len(values)))
+        f.write("\n".join(values))
+        f.write("\n);\nboundaryField\n{\n    walls { type %s; }\n"
+                "    frontAndBack { type %s; }\n}\n"
+                % (walls, "empty" if front == "empty" else walls))
+
+
+write("alpha.water", "volScalarField", "[0 0 0 0 0 0 0]", "scalar",
+      ["%.10g" % a for a in alpha], "zeroGradient", front)
+write("U", "volVectorField", "[0 1 -1 0 0 0 0]", "vector",
+      ["(%.10g 0 0)" % u for u in ux], "slip", front)

@@ -62,24 +62,40 @@ def sloshing(args):
     # The particles' energy, measured at the end of each step, swings
     # within a period by about omega dt of itself (positions and
     # velocities a step apart, as in any symplectic integrator): the
-    # means over blocks of ten periods remove that. What is left is the
-    # potential energy of the particles' arrangement, which the density
-    # correction reshuffles: block means rose by up to 1.9% of the wave
-    # energy from one block to the next on the 50 x 30 grid (2026-12-15)
-    # while the gauges' amplitude fell. 3% of the wave energy stays above
-    # that; a growing mode gains more than that within a block.
+    # blocks of ten periods remove that.
     block = 10*T
     nb = int(t[-1]//block)
-    means = np.array([E[(t >= b*block) & (t < (b + 1)*block)].mean()
-                      for b in range(nb)])
+    blocks = [(t >= b*block) & (t < (b + 1)*block) for b in range(nb)]
+
+    # The motion: the largest kinetic energy per block. An instability
+    # feeds it; the damping of FLIP's PIC part takes it to zero (1e-5 of
+    # the wave energy after 120 periods on the 100 x 60 grid, 2026-12-15)
+    K = d[:, 7]
+    kmax = np.array([K[m].max() for m in blocks])
+    krise = max((kmax[b] - kmax[:b].min() for b in range(1, nb)),
+                default=0.0)
+    check("sloshing.kinetic", nb >= 2 and krise <= 0.01*Ewave,
+          "%d blocks of 10 periods: largest rise of a block's largest"
+          " kinetic energy above an earlier block's %.3g J/m (limit 1%% of"
+          " the wave energy %.4f); first block %.4f, last %.3g"
+          % (nb, krise, Ewave, kmax[0], kmax[-1]))
+
+    # The total: what is left when the motion has died is the potential
+    # energy of the particles' arrangement, which the density correction
+    # reshuffles (a centroid moving by micrometres): block means rose by
+    # up to 1.9% (50 x 30 grid, Courant-controlled step) and 2.5%
+    # (100 x 60, fixed step, once the motion had died) of the wave energy
+    # above an earlier block (2026-12-15). 5% of the wave energy stays
+    # above that.
+    means = np.array([E[m].mean() for m in blocks])
     rise = max((means[b] - means[:b].min() for b in range(1, nb)),
                default=0.0)
-    tol = 0.03*Ewave
+    tol = 0.05*Ewave
     check("sloshing.energy", nb >= 2 and rise <= tol,
-          "%d blocks of 10 periods: largest rise of a block's mean energy"
-          " above an earlier block's %.4f J/m (limit %.4f = 3%% of the wave"
-          " energy %.4f); the last block's mean is %.4f below the first's"
-          % (nb, rise, tol, Ewave, means[0] - means[-1]))
+          "largest rise of a block's mean energy above an earlier block's"
+          " %.4f J/m (limit %.4f = 5%% of the wave energy); the last"
+          " block's mean is %.4f below the first's"
+          % (rise, tol, means[0] - means[-1]))
     start = E[0]
     check("sloshing.energyBound", (E - start).max() <= 0.1*Ewave,
           "energy at most %.4f J/m above the start (limit 10%% of the wave"

@@ -136,6 +136,47 @@ def friction(a):
               % (a.force, a.muW, slope, a.accel))
 
 
+def particleVelocities(path):
+    """The velocities of an ASCII lagrangian/particles/U"""
+    s = open(path).read()
+    m = re.search(r"\n(\d+)\s*\n\(", s)
+    v = re.findall(r"\(([-0-9.eE+]+) ([-0-9.eE+]+) ([-0-9.eE+]+)\)", s[m.end() - 1:])
+    if len(v) != int(m.group(1)):
+        raise ValueError("%s: %d velocities of %s" % (path, len(v), m.group(1)))
+    return np.array(v, float)
+
+
+def momentum(a):
+    """Vertical momentum of body and water against gravity and the bed's force:
+    P(T) - P(0) = int_0^T (F_bed - W) dt, P = M V_body + m_p sum v_p (the
+    particles' mass m_p = rho V_water/N), W = (M + rho V_water) g, F_bed the
+    integral of p over the bed (postProcessing/bed) plus the hydrostatic half
+    cell rho g dx/2 between the cells' centres and the bed (at a free-slip
+    wall the normal acceleration is zero, so dp/dn = -rho g there). The
+    residual is given as a fraction of |M - rho V_body| g T, the impulse of
+    the body's weight less its buoyancy that the coupling has to pass between
+    body and water"""
+    d = body(a.case, a.body)
+    head = open(os.path.join(a.case, "postProcessing", a.body, "0", "body.dat")).read()
+    M = float(re.search(r"mass ([0-9.eE+-]+) kg, volume ([0-9.eE+-]+) m", head).group(1))
+    Vb = float(re.search(r"mass ([0-9.eE+-]+) kg, volume ([0-9.eE+-]+) m", head).group(2))
+    f = np.loadtxt(os.path.join(a.case, "postProcessing/bed/0/surfaceFieldValue.dat"), comments="#")
+    g = 9.81
+    Fbed = f[:, 1] + a.rho*g*a.dx/2*a.bedArea
+    dt = np.diff(np.concatenate([[0.0], f[:, 0]]))
+    T = float(a.end)
+    up = particleVelocities(os.path.join(a.case, a.end, "lagrangian/particles/U"))
+    P = M*d[np.argmin(abs(d[:, 0] - T)), 6] + a.rho*a.water/a.particles*up[:, 1].sum()
+    W = (M + a.rho*a.water)*g
+    impulse = ((Fbed - W)*dt)[f[:, 0] <= T + 1e-9].sum()
+    scale = abs(M - a.rho*Vb)*g*T
+    r = abs(P - impulse)/scale
+    check(a.name, len(up) == a.particles and r < a.tol,
+          "to t = %g s: momentum change %.4f N s, impulse of bed force less weight %.4f N s;"
+          " residual %.3f of the body's net weight impulse %.3f N s (limit %g)"
+          % (T, P, impulse, r, scale, a.tol))
+
+
 def refused(a):
     sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
     from refusal import refused as refusedLog
@@ -171,11 +212,15 @@ def main():
     p = sub.add_parser("friction")
     for k in ("name", "case", "body"): p.add_argument(k)
     for k in ("force", "muW", "accel"): p.add_argument("--" + k, type=float, required=True)
+    p = sub.add_parser("momentum")
+    for k in ("name", "case", "body", "end"): p.add_argument(k)
+    for k in ("rho", "dx", "bedArea", "water", "tol"): p.add_argument("--" + k, type=float, required=True)
+    p.add_argument("--particles", type=int, required=True)
     p = sub.add_parser("refused"); p.add_argument("name"); p.add_argument("case")
     p.add_argument("phrases", nargs="+")
     a = ap.parse_args()
     {"floating": floating, "heave": heave, "pitch": pitch, "sinking": sinking, "stable": stable,
-     "friction": friction, "refused": refused}[a.cmd](a)
+     "friction": friction, "momentum": momentum, "refused": refused}[a.cmd](a)
     sys.exit(1 if nFail else 0)
 
 

@@ -15,7 +15,8 @@ friction and the displacement against time; --compare takes the first
 case as the reference (interFoam) and prints the root-mean-square
 difference of every other case's horizontal force from it, over the
 reference's times from --from on (linear interpolation), as a fraction of
-the reference's peak force over the same window.
+the reference's peak force over the same window (and a line rmseRel X
+with that fraction).
 """
 import argparse
 import os
@@ -91,6 +92,7 @@ def main():
                   ' the peak %.1f N/m; peaks %.1f and %.1f N/m'
                   % (s['label'], ref['label'], tw[0], tw[-1], rmse,
                      rmse/peak, peak, np.abs(F).max(), peak))
+            print('rmseRel %.4f' % (rmse/peak))
 
     if a.plot:
         import matplotlib

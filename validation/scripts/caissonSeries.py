@@ -2,7 +2,7 @@
 """Wave force, friction and displacement of the caisson breakwater.
 
     caissonSeries.py CASE [CASE ...] [--thickness DX] [--plot caisson.png]
-                     [--compare] [--from T0]
+                     [--compare] [--from T0] [--to T1] [--smooth W]
 
 picinFoam: postProcessing/caisson/0/body.dat (the body's centre, velocity
 and fluid force) and postProcessing/friction/0/friction.dat (the
@@ -14,9 +14,11 @@ the largest landward and seaward forces; --plot draws the wave force, the
 friction and the displacement against time; --compare takes the first
 case as the reference (interFoam) and prints the root-mean-square
 difference of every other case's horizontal force from it, over the
-reference's times from --from on (linear interpolation), as a fraction of
+reference's times from --from to --to (linear interpolation), as a fraction of
 the reference's peak force over the same window (and a line rmseRel X
-with that fraction).
+with that fraction); --smooth W also after a running mean over W seconds
+of both series (rmseRelSmooth X), which leaves the quasi-static force and
+takes out the one-step impact spikes of picinFoam's pressure.
 """
 import argparse
 import os
@@ -61,6 +63,42 @@ def series(case, thickness):
             'F': d[:, 1]/thickness}
 
 
+def runningMean(t, F, tg, width):
+    """F(t) averaged over [tg - width/2, tg + width/2] at the times tg, as
+    the integral of the piecewise-linear series over the window"""
+    I = np.concatenate([[0.0], np.cumsum(0.5*(F[1:] + F[:-1])*np.diff(t))])
+    lo = np.clip(tg - width/2, t[0], t[-1])
+    hi = np.clip(tg + width/2, t[0], t[-1])
+    return (np.interp(hi, t, I) - np.interp(lo, t, I))/np.maximum(hi - lo, 1e-12)
+
+
+def compare(all_, t0, t1, smooth):
+    """RMSE of each series' force against the first's, on the first's times
+    from t0 to t1, raw and (smooth > 0) both averaged over smooth seconds"""
+    ref = all_[0]
+    w = (ref['t'] >= t0) & (ref['t'] <= t1)
+    peak = np.abs(ref['F'][w]).max()
+    for s in all_[1:]:
+        tw = ref['t'][w]
+        keep = tw <= s['t'][-1]
+        tw = tw[keep]
+        Fr = ref['F'][w][keep]
+        F = np.interp(tw, s['t'], s['F'])
+        rmse = np.sqrt(np.mean((F - Fr)**2))
+        print('%s against %s over t = %.2f-%.2f s: RMSE %.1f N/m = %.3f of'
+              ' the peak %.1f N/m; peaks %.1f and %.1f N/m'
+              % (s['label'], ref['label'], tw[0], tw[-1], rmse,
+                 rmse/peak, peak, np.abs(F).max(), peak))
+        print('rmseRel %.4f' % (rmse/peak))
+        if smooth > 0:
+            Fs = runningMean(s['t'], s['F'], tw, smooth)
+            Frs = runningMean(ref['t'], ref['F'], tw, smooth)
+            rs = np.sqrt(np.mean((Fs - Frs)**2))
+            print('  both averaged over %g s: RMSE %.1f N/m = %.3f of the peak'
+                  % (smooth, rs, rs/peak))
+            print('rmseRelSmooth %.4f' % (rs/peak))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     ap.add_argument('cases', nargs='+')
@@ -68,6 +106,8 @@ def main():
     ap.add_argument('--plot')
     ap.add_argument('--compare', action='store_true')
     ap.add_argument('--from', dest='t0', type=float, default=0.0)
+    ap.add_argument('--to', dest='t1', type=float, default=float('inf'))
+    ap.add_argument('--smooth', type=float, default=0.0)
     a = ap.parse_args()
 
     all_ = [series(c, a.thickness) for c in a.cases]
@@ -80,19 +120,7 @@ def main():
         print(line)
 
     if a.compare and len(all_) > 1:
-        ref = all_[0]
-        w = ref['t'] >= a.t0
-        peak = np.abs(ref['F'][w]).max()
-        for s in all_[1:]:
-            tw = ref['t'][w]
-            tw = tw[tw <= s['t'][-1]]
-            F = np.interp(tw, s['t'], s['F'])
-            rmse = np.sqrt(np.mean((F - ref['F'][w][:len(tw)])**2))
-            print('%s against %s over t = %.2f-%.2f s: RMSE %.1f N/m = %.3f of'
-                  ' the peak %.1f N/m; peaks %.1f and %.1f N/m'
-                  % (s['label'], ref['label'], tw[0], tw[-1], rmse,
-                     rmse/peak, peak, np.abs(F).max(), peak))
-            print('rmseRel %.4f' % (rmse/peak))
+        compare(all_, a.t0, a.t1, a.smooth)
 
     if a.plot:
         import matplotlib

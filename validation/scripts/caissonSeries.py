@@ -3,6 +3,7 @@
 
     caissonSeries.py CASE [CASE ...] [--thickness DX] [--plot caisson.png]
                      [--compare] [--from T0] [--to T1] [--smooth W]
+                     [--labels A,B,...]
 
 picinFoam: postProcessing/caisson/0/body.dat (the body's centre, velocity
 and fluid force) and postProcessing/friction/0/friction.dat (the
@@ -108,9 +109,13 @@ def main():
     ap.add_argument('--from', dest='t0', type=float, default=0.0)
     ap.add_argument('--to', dest='t1', type=float, default=float('inf'))
     ap.add_argument('--smooth', type=float, default=0.0)
+    ap.add_argument('--labels', help='comma-separated names of the cases')
     a = ap.parse_args()
 
     all_ = [series(c, a.thickness) for c in a.cases]
+    if a.labels:
+        for s, l in zip(all_, a.labels.split(',')):
+            s['label'] = l
     for s in all_:
         line = '%s: wave force from %.1f to %.1f N/m' \
             % (s['label'], s['F'].min(), s['F'].max())

@@ -248,6 +248,19 @@ void Foam::faceVelocity::closeSolids()
 }
 
 
+void Foam::faceVelocity::closeOpen()
+{
+    const boundaryConditions& bcs = solids_.boundaries();
+    for (direction d = 0; d < 3; ++d)
+    {
+        for (const label idx : bcs.openFaces(d))
+        {
+            u_[d][idx] = 0;
+        }
+    }
+}
+
+
 void Foam::faceVelocity::addAcceleration(const vector& a, const scalar dt)
 {
     for (direction d = 0; d < 3; ++d)
@@ -274,7 +287,9 @@ void Foam::faceVelocity::diffuse(const scalar nu, const scalar dt)
     {
         if (grid_.solved(e)) rate += 2/sqr(h[e]);
     }
-    // Explicit stability: nu dts rate <= 1/2
+    // Explicit stability: nu dts rate <= 1/2 (a noSlip wall raises a
+    // face's diagonal from 2/h^2 to 3/h^2 in its direction: nu dts diag
+    // stays below 3/4 in 2D, 2/3 in 3D, within the monotone bound 1)
     const label nSub = max(label(1), label(ceil(2*nu*dt*rate)));
     const scalar dts = dt/nSub;
 
@@ -286,6 +301,10 @@ void Foam::faceVelocity::diffuse(const scalar nu, const scalar dt)
         const labelVector nf(grid_.nFaces(d));
         const label stride[3] = {1, nf.x(), nf.x()*nf.y()};
         scalarField& lap = weight_[d];   // scratch
+        const boundaryConditions& bcs = solids_.boundaries();
+        const labelList& wf = bcs.wallFaces(d);
+        const scalarField& wc = bcs.wallCoeffs(d);
+        const scalarField& ws = bcs.wallSources(d);
 
         for (label sub = 0; sub < nSub; ++sub)
         {
@@ -307,6 +326,13 @@ void Foam::faceVelocity::diffuse(const scalar nu, const scalar dt)
                         lap[idx] += r2*(ud[idx + stride[e]] - ud[idx]);
                     }
                 }
+            }
+            // noSlip and moving walls: the wall's velocity half a cell away
+            // (a slip wall adds nothing: no flux through it)
+            forAll(wf, i)
+            {
+                const label idx = wf[i];
+                if (vd[idx]) lap[idx] += ws[i] - wc[i]*ud[idx];
             }
             forAll(ud, idx)
             {

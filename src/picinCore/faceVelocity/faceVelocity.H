@@ -158,10 +158,16 @@ public:
         //  for displacement fields)
         void closeSolids();
 
+        //- Zero the faces of open patches (displacement fields: nothing
+        //  is moved out through them)
+        void closeOpen();
+
         //- Add a uniform acceleration times dt to the valid faces
         void addAcceleration(const vector& a, const scalar dt);
 
-        //- Explicit viscous diffusion of valid faces (substepped)
+        //- Explicit viscous diffusion of valid faces (substepped); the
+        //  faces next to a noSlip or moving wall take its velocity as a
+        //  Dirichlet value at the wall (boundaryConditions::wallFaces)
         void diffuse(const scalar nu, const scalar dt);
 
         //- Velocity at p (multilinear on the staggered grid)

@@ -212,6 +212,22 @@ void Foam::picinSolver::updatePrgh()
         prgh[celli] = p[celli] - rho*((g_ & C[celli]) - ghRef_);
     }
     p_rgh_.correctBoundaryConditions();
+
+    // Open patches: p = 0 at the face, the density of the cell inside
+    const boundaryConditions& bcs = solids_.boundaries();
+    forAll(p_rgh_.boundaryField(), patchi)
+    {
+        if (bcs.kind(patchi) != boundaryConditions::OPEN) continue;
+        const labelUList& fc = mesh_.boundary()[patchi].faceCells();
+        const vectorField& Cf = mesh_.C().boundaryField()[patchi];
+        scalarField pb(fc.size());
+        forAll(fc, i)
+        {
+            const scalar a = alpha[fc[i]];
+            pb[i] = -(a*rho_ + (1 - a)*rhoAir_)*((g_ & Cf[i]) - ghRef_);
+        }
+        p_rgh_.boundaryFieldRef()[patchi] == pb;
+    }
 }
 
 
@@ -492,6 +508,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     densityCarryVelocity_(getOrDefault<bool>("densityCarryVelocity", true)),
     volume0_(-1),
     volumeNow_(-1),
+    leftVolumeNow_(0),
     volumeIndex_(-1),
     writeParticleFraction_(getOrDefault<bool>("writeParticleFraction", false)),
     centredKick_(getOrDefault<bool>("centredKick", true)),
@@ -515,7 +532,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
         ),
         mesh,
         dimensionedVector(dimVelocity, Zero),
-        zeroGradientFvPatchVectorField::typeName
+        solids_.boundaries().velocityTypes()
     ),
     p_
     (
@@ -529,7 +546,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
         ),
         mesh,
         dimensionedScalar(dimPressure, Zero),
-        zeroGradientFvPatchScalarField::typeName
+        solids_.boundaries().pressureTypes()
     ),
     p_rgh_
     (
@@ -543,7 +560,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
         ),
         mesh,
         dimensionedScalar(dimPressure, Zero),
-        zeroGradientFvPatchScalarField::typeName
+        solids_.boundaries().pressureTypes()
     ),
     alpha_
     (
@@ -614,6 +631,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     readTransport();
     readhRef();
     readControls();
+    solids_.boundaries().setWallVelocities(Uc_);
 
     // A restarted run continues the leapfrog: the step before the restart
     // is the time step written with the restart time
@@ -670,6 +688,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
         << "Liquid: rho " << rho_ << ", nu " << nu_ << "; gravity " << g_
         << nl << "p_rgh: air rho " << rhoAir_ << ", ghRef " << ghRef_
         << endl;
+    solids_.boundaries().report(Info);
 
     // Misspelt entries would be ignored and their defaults used
     dictionaryCheck check(*this, keywords());
@@ -752,6 +771,14 @@ void Foam::picinSolver::removeModel(picinModel& model)
 }
 
 
+Foam::scalar Foam::picinSolver::leftVolume() const
+{
+    return
+        solids_.boundaries().nLeftTotal()
+       *grid_.cellVolume()/particles_.particlesPerCell();
+}
+
+
 Foam::scalar Foam::picinSolver::freeFallSpeed() const
 {
     // Gravity-driven flow in this box cannot go faster than free fall
@@ -763,7 +790,12 @@ Foam::scalar Foam::picinSolver::freeFallSpeed() const
 
 Foam::scalar Foam::picinSolver::velocityScale() const
 {
-    scalar u = max(initialSpeed_, freeFallSpeed());
+    scalar u =
+        max
+        (
+            max(initialSpeed_, freeFallSpeed()),
+            solids_.boundaries().wallSpeed()
+        );
     forAll(models_, i)
     {
         u = max(u, models_[i]->velocityScale());
@@ -805,6 +837,10 @@ void Foam::picinSolver::setDeltaT()
         Info<< "Velocity scale " << uScale << " m/s (initial particle"
             << " speed " << initialSpeed_ << ", free fall "
             << freeFallSpeed();
+        if (solids_.boundaries().wallSpeed() > 0)
+        {
+            Info<< ", moving walls " << solids_.boundaries().wallSpeed();
+        }
         forAll(models_, i)
         {
             Info<< ", " << models_[i]->modelName() << " "
@@ -1023,6 +1059,7 @@ void Foam::picinSolver::reconstructSurface()
     {
         volumeNow_ = surface_.enclosedVolume();
         if (volume0_ < 0) volume0_ = volumeNow_;
+        leftVolumeNow_ = leftVolume();
         volumeIndex_ = mesh_.time().timeIndex();
     }
     stopClock(SURFACE);
@@ -1223,6 +1260,7 @@ void Foam::picinSolver::correctParticleDensity()
     projection_.solveDensity(U_, surface_, q_, relax);
     U_.extrapolate(2);
     U_.closeSolids();
+    U_.closeOpen();
 
     // A particle moved across the flow keeps its velocity relative to the
     // flow: without that, the correction mixes the velocities of
@@ -1264,6 +1302,9 @@ void Foam::picinSolver::reseedParticles()
     {
         models_[i]->endStep(*this);
     }
+    // Particles on an open face have left the domain (after the models,
+    // which follow each particle over the step)
+    solids_.boundaries().removeLeft(particles_);
     particles_.sortByCell();
     particles_.reseed(surface_.interior(), U_);
     surfaceUpToDate_ = false;
@@ -1306,6 +1347,24 @@ void Foam::picinSolver::report() const
     if (nOut)
     {
         Info<< "  moved out of solids: " << nOut;
+    }
+    const boundaryConditions& bcs = solids_.boundaries();
+    if (bcs.anyOpen())
+    {
+        forAll(mesh_.boundaryMesh(), patchi)
+        {
+            if (bcs.nLeft(patchi))
+            {
+                Info<< "  left through " << mesh_.boundaryMesh()[patchi].name()
+                    << ": " << bcs.nLeft(patchi);
+            }
+        }
+        Info<< "  left in all: " << bcs.nLeftTotal();
+        if (volume0_ > 0)
+        {
+            Info<< "  level-set volume + left: "
+                << 100*((volumeNow_ + leftVolumeNow_)/volume0_ - 1) << "%";
+        }
     }
     Info<< endl;
 
@@ -1357,11 +1416,14 @@ void Foam::picinSolver::checkStep() const
             << mag(u[iMax]) << " m/s, beyond " << uLimit << " m/s ("
             << runawayFactor << " x the velocity scale " << velocityScale()
             << " m/s of the case: initial particle speed, free fall across"
-            << " the domain, paddles)" << nl << restart.c_str()
+            << " the domain, moving walls, paddles)" << nl << restart.c_str()
             << exit(FatalError);
     }
 
-    const label n = returnReduce(particles_.size(), sumOp<label>());
+    // The particles that left through open patches are not lost
+    const label n =
+        returnReduce(particles_.size(), sumOp<label>())
+      + solids_.boundaries().nLeftTotal();
     if
     (
         nParticles0_ > 0
@@ -1534,6 +1596,22 @@ void Foam::picinSolver::writeCost(Ostream& os) const
     os  << "    particle work (transfer + surface + advection): "
         << 1e9*particleWork/max(particleSteps_, 1.0)
         << " ns per particle-step" << nl;
+    const boundaryConditions& bcs = solids_.boundaries();
+    if (bcs.anyOpen())
+    {
+        os  << "Particle balance: " << nParticles0_ << " at the start = "
+            << particles_.size() << " inside + " << bcs.nLeftTotal()
+            << " left (";
+        forAll(mesh_.boundaryMesh(), patchi)
+        {
+            if (bcs.kind(patchi) == boundaryConditions::OPEN)
+            {
+                os  << " " << mesh_.boundaryMesh()[patchi].name() << " "
+                    << bcs.nLeftTotal(patchi);
+            }
+        }
+        os  << " ), " << leftVolume() << " m^3 of water left" << nl;
+    }
 }
 
 

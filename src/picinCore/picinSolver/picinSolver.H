@@ -199,8 +199,11 @@ private:
         //  this run (-1 before), for the log
         scalar volume0_;
 
-        //- The same at the start of the current step, and its time index
+        //- The same at the start of the current step, the volume of the
+        //  water that had left through open patches then, and its time
+        //  index
         scalar volumeNow_;
+        scalar leftVolumeNow_;
         label volumeIndex_;
 
         //- Write the particle volume fraction (field particleFraction)
@@ -367,6 +370,10 @@ private:
 
         //- Write the cells' fluid fraction (field fluidFraction)
         void writeFluidFraction() const;
+
+        //- Volume of the particles that left through open patches in the
+        //  run (particle volume: cell volume over particlesPerCell)
+        scalar leftVolume() const;
 
         //- Free fall across the domain (0 without gravity)
         scalar freeFallSpeed() const;

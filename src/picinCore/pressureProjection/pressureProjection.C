@@ -76,7 +76,8 @@ void Foam::pressureProjection::assemble
 (
     fvScalarMatrix& eqn,
     const faceVelocity& U,
-    const freeSurface& surface
+    const freeSurface& surface,
+    const bool openDirichlet
 ) const
 {
     const fvMesh& mesh = grid_.mesh();
@@ -116,6 +117,22 @@ void Foam::pressureProjection::assemble
         else if (ln)
         {
             diag[nei[facei]] += c/surface.theta(n, o);
+        }
+    }
+
+    // Open patches: p = 0 at the face, half a cell from the centre
+    const boundaryConditions& bcs = U.solids().boundaries();
+    for (direction d = 0; d < 3 && openDirichlet; ++d)
+    {
+        const labelList& faces = bcs.openFaces(d);
+        const labelList& cells = bcs.openCells(d);
+        forAll(faces, i)
+        {
+            if (liquid[cells[i]])
+            {
+                diag[grid_.cellLabel(cells[i])] +=
+                    2*U.open(d)[faces[i]]*sqr(rh[d]);
+            }
         }
     }
 
@@ -276,7 +293,8 @@ void Foam::pressureProjection::correctFaces
     faceVelocity& U,
     const freeSurface& surface,
     const volScalarField& psi,
-    const scalar factor
+    const scalar factor,
+    const bool openDirichlet
 )
 {
     const List<bool>& liquid = surface.liquid();
@@ -331,6 +349,23 @@ void Foam::pressureProjection::correctFaces
             }
             u[idx] -= factor*grad;
             valid[idx] = true;
+        }
+    }
+
+    // Open faces next to liquid: psi = 0 at the face
+    const boundaryConditions& bcs = U.solids().boundaries();
+    for (direction d = 0; d < 3 && openDirichlet; ++d)
+    {
+        const labelList& faces = bcs.openFaces(d);
+        const labelList& cells = bcs.openCells(d);
+        const List<bool>& upper = bcs.openUpper(d);
+        scalarField& u = U.u(d);
+        forAll(faces, i)
+        {
+            if (!liquid[cells[i]]) continue;
+            const scalar grad = 2*pS_[cells[i]]*rh[d];
+            u[faces[i]] -= factor*(upper[i] ? -grad : grad);
+            U.valid(d)[faces[i]] = true;
         }
     }
 }
@@ -425,7 +460,9 @@ Foam::solverPerformance Foam::pressureProjection::solveDensity
         }
         source[celli] = -relax*s;
     }
-    assemble(qEqn, D, surface);
+    // The open patches are walls for the particles' spreading: nothing
+    // is pushed out through them
+    assemble(qEqn, D, surface, false);
 
     // A correction needs no tight convergence: unless fvSolution has an
     // entry for q, the settings of p with relTol 0.05
@@ -449,7 +486,7 @@ Foam::solverPerformance Foam::pressureProjection::solveDensity
     {
         D.u(d) = 0;
     }
-    correctFaces(D, surface, q, -1);
+    correctFaces(D, surface, q, -1, false);
 
     // At most a quarter cell per correction
     for (direction d = 0; d < 3; ++d)

@@ -20,6 +20,10 @@ Description
       - Dirichlet p = 0 on the free surface by the ghost-fluid method: a
         face from liquid cell i to air has p_nb = 0 at the fraction theta_f
         of the distance (Gibou et al. 2002), which adds to the diagonal only,
+      - Dirichlet p = 0 on the faces of open patches (boundaryConditions):
+        half a cell from the centre of the liquid cell inside, 2 A_f/h_f^2
+        on its diagonal (the density correction's potential takes them as
+        walls: no particle is pushed out),
       - air cells and cells outside the liquid fixed at p = 0.
 
     The matrix is an OpenFOAM fvScalarMatrix on the mesh's face addressing,
@@ -99,7 +103,8 @@ public:
         (
             fvScalarMatrix& eqn,
             const faceVelocity& U,
-            const freeSurface& surface
+            const freeSurface& surface,
+            const bool openDirichlet = true
         ) const;
 
         //- Solve with the settings of psi (or fallback) in fvSolution;
@@ -123,13 +128,15 @@ public:
         ) const;
 
         //- u -= factor grad(psi) on the open faces next to liquid (ghost
-        //  fluid at the surface); those faces become valid, others not
+        //  fluid at the surface; with openDirichlet psi = 0 on the faces
+        //  of open patches as well); those faces become valid, others not
         void correctFaces
         (
             faceVelocity& U,
             const freeSurface& surface,
             const volScalarField& psi,
-            const scalar factor
+            const scalar factor,
+            const bool openDirichlet = true
         );
 
         //- Assemble and solve for p, then correct U. Returns the solver

@@ -61,7 +61,7 @@ void Foam::solidGeometry::calcWalls()
         if (!grid_.solved(d)) continue;
 
         // Internal faces are open; boundary faces are walls, except
-        // coupled (processor) faces which are open
+        // coupled (processor) faces and those of open patches
         const labelList& fl = grid_.faceLabels(d);
         scalarField& A = open_[d];
         forAll(fl, idx)
@@ -78,7 +78,11 @@ void Foam::solidGeometry::calcWalls()
             else
             {
                 const label patchi = mesh.boundaryMesh().whichPatch(facei);
-                A[idx] = mesh.boundaryMesh()[patchi].coupled() ? 1 : 0;
+                A[idx] =
+                    mesh.boundaryMesh()[patchi].coupled()
+                 || boundaries_.openMeshFace(facei)
+                  ? 1
+                  : 0;
             }
         }
     }
@@ -396,6 +400,7 @@ Foam::solidGeometry::solidGeometry
 )
 :
     grid_(grid),
+    boundaries_(grid),
     nMoved_(0)
 {
     calcWalls();

@@ -27,7 +27,9 @@ Description
     and loses its velocity into the solid relative to the solid's; the log
     counts them).
 
-    The fixed geometry is cut once; the moving solids cut into a copy of it
+    The mesh's patches are walls (slip, noSlip or moving: closed faces) or
+    open (open faces), as the start time's U gives them (see
+    boundaryConditions.H). The fixed geometry is cut once; the moving solids cut into a copy of it
     every step, over their bounding box only. A moving solid translates
     and, in 2D, turns about the empty direction (setVelocity): the closed
     faces carry its velocity at their centres. With trackOwners() (the
@@ -52,6 +54,7 @@ SourceFiles
 #define solidGeometry_H
 
 #include "solidShape.H"
+#include "boundaryConditions.H"
 #include "PtrList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -70,6 +73,9 @@ class solidGeometry
     // Private Data
 
         const uniformGrid& grid_;
+
+        //- The patches: walls (slip, noSlip, moving) and open patches
+        boundaryConditions boundaries_;
 
         //- Fixed solids of constant/solids
         PtrList<solidShape> fixed_;
@@ -105,7 +111,8 @@ class solidGeometry
 
     // Private Member Functions
 
-        //- The walls of the mesh: 1 on internal and coupled faces, else 0
+        //- The walls of the mesh: 1 on internal, coupled and open faces,
+        //  else 0
         void calcWalls();
 
         //- Read constant/<dictName> and cut the fixed solids
@@ -163,6 +170,10 @@ public:
     // Member Functions
 
         const uniformGrid& grid() const { return grid_; }
+
+        //- The patches as the liquid sees them (boundaryConditions.H)
+        const boundaryConditions& boundaries() const { return boundaries_; }
+        boundaryConditions& boundaries() { return boundaries_; }
 
         //- The structured cells whose boxes overlap bb: [lo, hi] (false if
         //  none)

@@ -389,6 +389,7 @@ void Foam::picinSolver::readRestartState()
         IOdictionary state(io);
         accelRate_ = state.get<scalar>("accelRate");
         volume0_ = state.getOrDefault<scalar>("levelSetVolume0", -1);
+        solids_.boundaries().readLeft(state);
     }
     Info<< "Restart at " << mesh_.time().timeName() << ": initial guesses "
         << (pRead ? "p" : "") << (qRead ? " qDensity" : "")
@@ -404,6 +405,7 @@ void Foam::picinSolver::writeRestartState() const
     state.note() = "picinFoam's state for a restart from this time";
     state.add("accelRate", accelRate_);
     state.add("levelSetVolume0", volume0_);
+    solids_.boundaries().writeLeft(state);
     state.regIOobject::write();
 }
 
@@ -597,6 +599,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     initialSpeed_(0),
     nParticles0_(0),
     lastWritten_(mesh.time().timeName()),
+    nLeft0_(0),
     endRateMax_(0),
     endRateMean_(0),
     endRatesValid_(false),
@@ -708,6 +711,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     }
     reduce(initialSpeed_, maxOp<scalar>());
     nParticles0_ = returnReduce(particles_.size(), sumOp<label>());
+    nLeft0_ = solids_.boundaries().nLeftTotal();
 
     writeStartFields();
 }
@@ -1423,7 +1427,7 @@ void Foam::picinSolver::checkStep() const
     // The particles that left through open patches are not lost
     const label n =
         returnReduce(particles_.size(), sumOp<label>())
-      + solids_.boundaries().nLeftTotal();
+      + solids_.boundaries().nLeftTotal() - nLeft0_;
     if
     (
         nParticles0_ > 0
@@ -1600,8 +1604,9 @@ void Foam::picinSolver::writeCost(Ostream& os) const
     if (bcs.anyOpen())
     {
         os  << "Particle balance: " << nParticles0_ << " at the start = "
-            << particles_.size() << " inside + " << bcs.nLeftTotal()
-            << " left (";
+            << particles_.size() << " inside + "
+            << bcs.nLeftTotal() - nLeft0_ << " left; since the first"
+            << " start (";
         forAll(mesh_.boundaryMesh(), patchi)
         {
             if (bcs.kind(patchi) == boundaryConditions::OPEN)
@@ -1610,7 +1615,7 @@ void Foam::picinSolver::writeCost(Ostream& os) const
                     << bcs.nLeftTotal(patchi);
             }
         }
-        os  << " ), " << leftVolume() << " m^3 of water left" << nl;
+        os  << " ) " << leftVolume() << " m^3 of water left" << nl;
     }
 }
 

@@ -32,8 +32,9 @@ Description
                            every step taken is at most maxCo
       advectParticles()    RK2/RK3 in the divergence-free field
       correctParticleDensity()  displace particles towards uniform density
-      reseedParticles()    models act on the moved particles; optional
-                           reseeding (particles per cell within bounds)
+      reseedParticles()    models act on the moved particles; particles
+                           on an open patch leave; optional reseeding
+                           (particles per cell within bounds)
       write()              U, p, p_rgh, alpha.water and the cloud (and the
                            cells' fluidFraction when there are solids)
 
@@ -48,6 +49,15 @@ Description
     first step (gravity over the controlDict deltaT, projected; the
     hydrostatic pressure for water at rest), p_rgh from that p. The state
     of the run is left as it was: the first step is the same as without.
+
+    The patches are walls (slip, noSlip, moving) or open as the start
+    time's U (and p_rgh or p) give them (boundaryConditions.H, owned by
+    the solidGeometry); U, p and p_rgh are written with patch types that
+    give the same kinds back on restart. Particles that reach an open
+    patch leave at the end of the step (reseedParticles(), after the
+    models); the step's log line counts them and adds their volume to the
+    level-set volume's balance, and the cost report at the end closes the
+    particle count.
 
     p is the pressure relative to the free surface (p = 0 there). p_rgh is
     interFoam's: p_rgh = p - rho gh, gh = (g & C) - ghRef,
@@ -282,6 +292,10 @@ private:
         //  (the last state the end-of-step check passed)
         label nParticles0_;
         word lastWritten_;
+
+        //- Particles that had left through open patches at the start of
+        //  the run (a restart continues the counts)
+        label nLeft0_;
 
         //- The particles' largest and mean Courant rates at the end of the
         //  last step (checkStep), for the next step's length

@@ -73,8 +73,10 @@ Foam::autoPtr<Foam::dictionary> Foam::boundaryConditions::readField
         return nullptr;
     }
     // The field file as a plain dictionary (an IOdictionary refuses its
-    // class); its entries keep the file name and line for messages
+    // class), in the format its header gives (picinFoam's own output may
+    // be binary); its entries keep the file name and line for messages
     IFstream is(io.objectPath());
+    io.readHeader(is);
     return autoPtr<dictionary>::New(is);
 }
 
@@ -155,8 +157,9 @@ Foam::label Foam::boundaryConditions::classifyPatch
             FatalIOErrorInFunction(dict)
                 << source_ << ": patch " << pp.name() << ", entry value: "
                 << type << " " << value[i] << " has the component "
-                << value[i][e] << " m/s normal to the wall (direction "
-                << e << ", face " << i << ")." << nl
+                << value[i][e] << " m/s normal to the wall (along "
+                << vector::componentNames[e] << ", face " << i << " at "
+                << grid_.mesh().faceCentres()[pp.start() + i] << ")." << nl
                 << "    picinFoam's walls move in their own plane only"
                 << " (there are no inflow boundaries): set the normal"
                 << " component to 0" << exit(FatalIOError);
@@ -491,6 +494,35 @@ Foam::label Foam::boundaryConditions::nLeftTotal() const
         n += nLeftTotal_[patchi];
     }
     return n;
+}
+
+
+void Foam::boundaryConditions::readLeft(const dictionary& state)
+{
+    const dictionary* left = state.findDict("particlesLeft");
+    if (!left) return;
+    const polyBoundaryMesh& pbm = grid_.mesh().boundaryMesh();
+    forAll(pbm, patchi)
+    {
+        nLeftTotal_[patchi] =
+            left->getOrDefault<label>(pbm[patchi].name(), 0);
+    }
+}
+
+
+void Foam::boundaryConditions::writeLeft(dictionary& state) const
+{
+    if (!anyOpen()) return;
+    const polyBoundaryMesh& pbm = grid_.mesh().boundaryMesh();
+    dictionary left;
+    forAll(pbm, patchi)
+    {
+        if (kind_[patchi] == OPEN)
+        {
+            left.add(pbm[patchi].name(), nLeftTotal_[patchi]);
+        }
+    }
+    state.add("particlesLeft", left);
 }
 
 

@@ -273,6 +273,11 @@ public:
         //- Particles that left in the run, all patches
         label nLeftTotal() const;
 
+        //- The counts of the run up to a restart, from and into the
+        //  restart state (entry particlesLeft { <patch> <count>; })
+        void readLeft(const dictionary& state);
+        void writeLeft(dictionary& state) const;
+
         //- One line per patch of what picinFoam reads
         void report(Ostream& os) const;
 };

@@ -853,6 +853,12 @@ void Foam::picinSolver::setDeltaT()
         Info<< "): a particle faster than " << uLimit
             << " m/s is a runaway" << endl;
         velocityScaleReported_ = true;
+
+        // The particles the first step starts from: the moving solids of
+        // the function objects (a paddle) removed theirs since seeding
+        // (the short flume's paddle 4800 of 288000), and the particle
+        // balance and the runaway count are taken from here
+        nParticles0_ = returnReduce(particles_.size(), sumOp<label>());
     }
     // (checkStep() stops a runaway at the end of every step)
 

@@ -288,8 +288,8 @@ private:
         //- Largest particle speed at the start of the run
         scalar initialSpeed_;
 
-        //- Particles at the start of the run, and the last time written
-        //  (the last state the end-of-step check passed)
+        //- Particles at the first step of the run, and the last time
+        //  written (the last state the end-of-step check passed)
         label nParticles0_;
         word lastWritten_;
 

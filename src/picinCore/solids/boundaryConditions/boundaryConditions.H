@@ -32,9 +32,11 @@ Description
       The normal component of a fixedValue must be zero (there are no
       inflow boundaries): a non-zero one is refused, naming U, the patch
       and the entry.
-    - An open patch keeps its faces open (open fraction 1): the pressure
-      projection takes p = 0 at the open face (a Dirichlet value half a
-      cell from the cell centre), the face velocity follows from that
+    - An open patch is the atmosphere and keeps its faces open (open
+      fraction 1): the pressure projection takes p = 0 at the open face
+      (a Dirichlet value half a cell from the cell centre; water that
+      reaches an open side flows out under its head), the face velocity
+      follows from that
       pressure, and a particle that reaches an open face leaves the domain
       (removeLeft(): removed, counted per patch). Open faces must lie on
       the box of the grid (not on the walls of a region left out of the

@@ -28,7 +28,11 @@ Description
       from the centres of the tangential faces next to it (wallFaces(),
       wallCoeffs(), wallSources()): the tangential stress is
       nu (u_w - u)/(h/2). The grid-to-particle transfer takes the face
-      velocities after that term, so the particles feel the wall.
+      velocities after that term, so the particles feel the wall (a
+      particle within half a cell of it takes the first face's value:
+      the interpolation stencil stops at the faces). The kinds belong to
+      the mesh's patches only: the cut-cell solids of constant/solids
+      and the moving solids stay free-slip.
       The normal component of a fixedValue must be zero (there are no
       inflow boundaries): a non-zero one is refused, naming U, the patch
       and the entry.

@@ -98,8 +98,8 @@ void Foam::uniformGrid::calcEmptyDirection()
             FatalErrorInFunction
                 << "Patch " << pp.name() << " in " << meshDir/"boundary"
                 << " is of type " << pp.type() << ": picinFoam treats"
-                << " boundaries as walls and cyclic patches are not"
-                << " supported yet" << nl
+                << " boundaries as walls or open patches and cyclic"
+                << " patches are not supported yet" << nl
                 << "    Make " << pp.name() << " (and its neighbour) a wall"
                 << " patch, e.g. type wall; in system/blockMeshDict"
                 << exit(FatalError);

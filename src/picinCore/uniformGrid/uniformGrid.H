@@ -28,7 +28,8 @@ Description
     A mesh that is not uniform or not axis-aligned is refused with a
     FatalError that names the direction and the sizes found; so are wedge
     patches and coupled patches other than processor boundaries (cyclic,
-    cyclicAMI, ...: every boundary is a wall for picinFoam).
+    cyclicAMI, ...: every boundary is a wall or open for picinFoam, see
+    boundaryConditions.H).
 
     Parallel: on a decomposed mesh each processor addresses the box of its
     own cells inside the global grid: origin(), spacing() and globalN() are

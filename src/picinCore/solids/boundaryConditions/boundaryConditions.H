@@ -15,11 +15,11 @@ Description
     writes them:
 
     \table
-        kind    | U type                                  | what picinFoam does
-        slip    | slip, symmetryPlane, symmetry            | free-slip wall (no U file: every patch)
-        noSlip  | noSlip; fixedValue or movingWallVelocity with value 0 | wall at rest; the viscous stress takes u = 0 at the wall
-        moving  | fixedValue, movingWallVelocity (value != 0, tangential) | wall sliding with the given velocity
-        open    | pressureInletOutletVelocity, inletOutlet; zeroGradient with p_rgh or p Dirichlet | p = 0 at the face, particles leave
+        kind   | U type                                    | picinFoam
+        slip   | slip, symmetryPlane, symmetry (no U file: every patch) | free-slip wall
+        noSlip | noSlip; fixedValue, movingWallVelocity of value 0 | wall at rest
+        moving | fixedValue, movingWallVelocity (tangential value) | sliding wall
+        open   | pressureInletOutletVelocity, inletOutlet; zeroGradient with a p_rgh or p Dirichlet | atmosphere: p = 0, particles leave
     \endtable
 
     - Walls (slip, noSlip, moving) close their faces: the normal face
@@ -32,27 +32,28 @@ Description
       particle within half a cell of it takes the first face's value:
       the interpolation stencil stops at the faces). The kinds belong to
       the mesh's patches only: the cut-cell solids of constant/solids
-      and the moving solids stay free-slip.
-      The normal component of a fixedValue must be zero (there are no
-      inflow boundaries): a non-zero one is refused, naming U, the patch
-      and the entry.
+      and the moving solids stay free-slip. The normal component of a
+      fixedValue must be zero (there are no inflow boundaries): a non-zero
+      one is refused, naming U, the patch and the entry.
     - An open patch is the atmosphere and keeps its faces open (open
-      fraction 1): the pressure projection takes p = 0 at the open face
-      (a Dirichlet value half a cell from the cell centre; water that
-      reaches an open side flows out under its head), the face velocity
-      follows from that
-      pressure, and a particle that reaches an open face leaves the domain
-      (removeLeft(): removed, counted per patch). Open faces must lie on
-      the box of the grid (not on the walls of a region left out of the
-      mesh). The pressure Dirichlet types that make a zeroGradient U
-      open are fixedValue, totalPressure, prghTotalPressure, prghPressure,
-      uniformTotalPressure and uniformFixedValue.
+      fraction 1): the pressure projection takes p = 0 at the open face (a
+      Dirichlet value half a cell from the cell centre; water that reaches
+      an open side flows out under its head), the face velocity follows
+      from that pressure, and a particle that reaches an open face leaves
+      the domain (removeLeft(): removed, counted per patch; the counts go
+      on over a restart through readLeft() and writeLeft()). Open faces
+      must lie on the box of the grid (not on the walls of a region left
+      out of the mesh). The pressure Dirichlet types that make a
+      zeroGradient U open are fixedValue, totalPressure,
+      prghTotalPressure, prghPressure, uniformTotalPressure and
+      uniformFixedValue.
     - zeroGradient without a pressure Dirichlet is a slip wall: it is what
       picinFoam wrote into U before it read the patch types, so old output
       restarts as it ran.
     - Any other type is refused before the first step, naming U, the patch
       and its type and listing the supported ones. Empty patches are the
-      2D direction; coupled patches are refused by uniformGrid.
+      2D direction; coupled patches are refused by uniformGrid. Moving
+      walls enter the velocity scale of the runaway check (wallSpeed()).
 
     The fields picinFoam writes carry the kinds back (velocityTypes(),
     pressureTypes()): U slip, noSlip, fixedValue (the wall velocity) or

@@ -212,6 +212,22 @@ void Foam::picinSolver::updatePrgh()
         prgh[celli] = p[celli] - rho*((g_ & C[celli]) - ghRef_);
     }
     p_rgh_.correctBoundaryConditions();
+
+    // Open patches: p = 0 at the face, the density of the cell inside
+    const boundaryConditions& bcs = solids_.boundaries();
+    forAll(p_rgh_.boundaryField(), patchi)
+    {
+        if (bcs.kind(patchi) != boundaryConditions::OPEN) continue;
+        const labelUList& fc = mesh_.boundary()[patchi].faceCells();
+        const vectorField& Cf = mesh_.C().boundaryField()[patchi];
+        scalarField pb(fc.size());
+        forAll(fc, i)
+        {
+            const scalar a = alpha[fc[i]];
+            pb[i] = -(a*rho_ + (1 - a)*rhoAir_)*((g_ & Cf[i]) - ghRef_);
+        }
+        p_rgh_.boundaryFieldRef()[patchi] == pb;
+    }
 }
 
 
@@ -373,6 +389,7 @@ void Foam::picinSolver::readRestartState()
         IOdictionary state(io);
         accelRate_ = state.get<scalar>("accelRate");
         volume0_ = state.getOrDefault<scalar>("levelSetVolume0", -1);
+        solids_.boundaries().readLeft(state);
     }
     Info<< "Restart at " << mesh_.time().timeName() << ": initial guesses "
         << (pRead ? "p" : "") << (qRead ? " qDensity" : "")
@@ -388,6 +405,7 @@ void Foam::picinSolver::writeRestartState() const
     state.note() = "picinFoam's state for a restart from this time";
     state.add("accelRate", accelRate_);
     state.add("levelSetVolume0", volume0_);
+    solids_.boundaries().writeLeft(state);
     state.regIOobject::write();
 }
 
@@ -492,6 +510,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     densityCarryVelocity_(getOrDefault<bool>("densityCarryVelocity", true)),
     volume0_(-1),
     volumeNow_(-1),
+    leftVolumeNow_(0),
     volumeIndex_(-1),
     writeParticleFraction_(getOrDefault<bool>("writeParticleFraction", false)),
     centredKick_(getOrDefault<bool>("centredKick", true)),
@@ -516,7 +535,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
         ),
         mesh,
         dimensionedVector(dimVelocity, Zero),
-        zeroGradientFvPatchVectorField::typeName
+        solids_.boundaries().velocityTypes()
     ),
     p_
     (
@@ -530,7 +549,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
         ),
         mesh,
         dimensionedScalar(dimPressure, Zero),
-        zeroGradientFvPatchScalarField::typeName
+        solids_.boundaries().pressureTypes()
     ),
     p_rgh_
     (
@@ -544,7 +563,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
         ),
         mesh,
         dimensionedScalar(dimPressure, Zero),
-        zeroGradientFvPatchScalarField::typeName
+        solids_.boundaries().pressureTypes()
     ),
     alpha_
     (
@@ -581,6 +600,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     initialSpeed_(0),
     nParticles0_(0),
     lastWritten_(mesh.time().timeName()),
+    nLeft0_(0),
     endRateMax_(0),
     endRateMean_(0),
     endRatesValid_(false),
@@ -615,6 +635,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     readTransport();
     readhRef();
     readControls();
+    solids_.boundaries().setWallVelocities(Uc_);
 
     // A restarted run continues the leapfrog: the step before the restart
     // is the time step written with the restart time
@@ -671,6 +692,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
         << "Liquid: rho " << rho_ << ", nu " << nu_ << "; gravity " << g_
         << nl << "p_rgh: air rho " << rhoAir_ << ", ghRef " << ghRef_
         << endl;
+    solids_.boundaries().report(Info);
 
     // Misspelt entries would be ignored and their defaults used
     dictionaryCheck check(*this, keywords());
@@ -691,6 +713,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     }
     reduce(initialSpeed_, maxOp<scalar>());
     nParticles0_ = returnReduce(particles_.size(), sumOp<label>());
+    nLeft0_ = solids_.boundaries().nLeftTotal();
 
     writeStartFields();
 }
@@ -754,6 +777,14 @@ void Foam::picinSolver::removeModel(picinModel& model)
 }
 
 
+Foam::scalar Foam::picinSolver::leftVolume() const
+{
+    return
+        solids_.boundaries().nLeftTotal()
+       *grid_.cellVolume()/particles_.particlesPerCell();
+}
+
+
 Foam::scalar Foam::picinSolver::freeFallSpeed() const
 {
     // Gravity-driven flow in this box cannot go faster than free fall
@@ -765,7 +796,12 @@ Foam::scalar Foam::picinSolver::freeFallSpeed() const
 
 Foam::scalar Foam::picinSolver::velocityScale() const
 {
-    scalar u = max(initialSpeed_, freeFallSpeed());
+    scalar u =
+        max
+        (
+            max(initialSpeed_, freeFallSpeed()),
+            solids_.boundaries().wallSpeed()
+        );
     forAll(models_, i)
     {
         u = max(u, models_[i]->velocityScale());
@@ -807,6 +843,10 @@ void Foam::picinSolver::setDeltaT()
         Info<< "Velocity scale " << uScale << " m/s (initial particle"
             << " speed " << initialSpeed_ << ", free fall "
             << freeFallSpeed();
+        if (solids_.boundaries().wallSpeed() > 0)
+        {
+            Info<< ", moving walls " << solids_.boundaries().wallSpeed();
+        }
         forAll(models_, i)
         {
             Info<< ", " << models_[i]->modelName() << " "
@@ -815,6 +855,12 @@ void Foam::picinSolver::setDeltaT()
         Info<< "): a particle faster than " << uLimit
             << " m/s is a runaway" << endl;
         velocityScaleReported_ = true;
+
+        // The particles the first step starts from: the moving solids of
+        // the function objects (a paddle) removed theirs since seeding
+        // (the short flume's paddle 4800 of 288000), and the particle
+        // balance and the runaway count are taken from here
+        nParticles0_ = returnReduce(particles_.size(), sumOp<label>());
     }
     // (checkStep() stops a runaway at the end of every step)
 
@@ -1025,6 +1071,7 @@ void Foam::picinSolver::reconstructSurface()
     {
         volumeNow_ = surface_.enclosedVolume();
         if (volume0_ < 0) volume0_ = volumeNow_;
+        leftVolumeNow_ = leftVolume();
         volumeIndex_ = mesh_.time().timeIndex();
     }
     stopClock(SURFACE);
@@ -1225,6 +1272,7 @@ void Foam::picinSolver::correctParticleDensity()
     projection_.solveDensity(U_, surface_, q_, relax);
     U_.extrapolate(2);
     U_.closeSolids();
+    U_.closeOpen();
 
     // A particle moved across the flow keeps its velocity relative to the
     // flow: without that, the correction mixes the velocities of
@@ -1266,6 +1314,9 @@ void Foam::picinSolver::reseedParticles()
     {
         models_[i]->endStep(*this);
     }
+    // Particles on an open face have left the domain (after the models,
+    // which follow each particle over the step)
+    solids_.boundaries().removeLeft(particles_);
     particles_.sortByCell();
     particles_.reseed(surface_.interior(), U_);
     surfaceUpToDate_ = false;
@@ -1308,6 +1359,24 @@ void Foam::picinSolver::report() const
     if (nOut)
     {
         Info<< "  moved out of solids: " << nOut;
+    }
+    const boundaryConditions& bcs = solids_.boundaries();
+    if (bcs.anyOpen())
+    {
+        forAll(mesh_.boundaryMesh(), patchi)
+        {
+            if (bcs.nLeft(patchi))
+            {
+                Info<< "  left through " << mesh_.boundaryMesh()[patchi].name()
+                    << ": " << bcs.nLeft(patchi);
+            }
+        }
+        Info<< "  left in all: " << bcs.nLeftTotal();
+        if (volume0_ > 0)
+        {
+            Info<< "  level-set volume + left: "
+                << 100*((volumeNow_ + leftVolumeNow_)/volume0_ - 1) << "%";
+        }
     }
     Info<< endl;
 
@@ -1359,11 +1428,14 @@ void Foam::picinSolver::checkStep() const
             << mag(u[iMax]) << " m/s, beyond " << uLimit << " m/s ("
             << runawayFactor << " x the velocity scale " << velocityScale()
             << " m/s of the case: initial particle speed, free fall across"
-            << " the domain, paddles)" << nl << restart.c_str()
+            << " the domain, moving walls, paddles)" << nl << restart.c_str()
             << exit(FatalError);
     }
 
-    const label n = returnReduce(particles_.size(), sumOp<label>());
+    // The particles that left through open patches are not lost
+    const label n =
+        returnReduce(particles_.size(), sumOp<label>())
+      + solids_.boundaries().nLeftTotal() - nLeft0_;
     if
     (
         nParticles0_ > 0
@@ -1543,6 +1615,23 @@ void Foam::picinSolver::writeCost(Ostream& os) const
             << " implicit solves (viscousScheme "
             << viscousDiffusion::schemeNames[viscous_.schemeType()] << ")"
             << nl;
+    }
+    const boundaryConditions& bcs = solids_.boundaries();
+    if (bcs.anyOpen())
+    {
+        os  << "Particle balance: " << nParticles0_ << " at the start = "
+            << particles_.size() << " inside + "
+            << bcs.nLeftTotal() - nLeft0_ << " left; since the first"
+            << " start (";
+        forAll(mesh_.boundaryMesh(), patchi)
+        {
+            if (bcs.kind(patchi) == boundaryConditions::OPEN)
+            {
+                os  << " " << mesh_.boundaryMesh()[patchi].name() << " "
+                    << bcs.nLeftTotal(patchi);
+            }
+        }
+        os  << " ) " << leftVolume() << " m^3 of water left" << nl;
     }
 }
 

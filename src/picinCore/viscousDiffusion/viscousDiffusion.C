@@ -152,6 +152,22 @@ Foam::solverPerformance Foam::viscousDiffusion::solveImplicit
     {
         if (row[i] >= 0) b[row[i]] = u[i];
     }
+
+    // noSlip and moving walls: the wall's velocity half a cell away, as in
+    // faceVelocity::diffuse (a slip wall adds nothing)
+    const boundaryConditions& bcs = U.solids().boundaries();
+    const labelList& wf = bcs.wallFaces(d);
+    const scalarField& wc = bcs.wallCoeffs(d);
+    const scalarField& ws = bcs.wallSources(d);
+    forAll(wf, i)
+    {
+        const label r = row[wf[i]];
+        if (r >= 0)
+        {
+            diag[r] += nu*dt*wc[i];
+            b[r] += nu*dt*ws[i];
+        }
+    }
     scalarField x(b);
 
     lduPrimitiveMesh rows

@@ -13,7 +13,9 @@ Description
     The viscous term of the liquid, du/dt = nu laplacian(u), on the face
     velocities of the liquid (the valid faces; a face next to an invalid
     one sees no flux across that side, as at the free surface), each
-    velocity component on its own staggered lattice.
+    velocity component on its own staggered lattice. At noSlip and moving
+    walls (boundaryConditions) the wall's velocity is the value half a cell
+    from the tangential faces next to it, in both schemes.
 
     Two schemes:
     - explicit: faceVelocity::diffuse, forward Euler in as many sub-steps

@@ -14,10 +14,12 @@ the last N wave periods (default 4) both runs reached, for each station
 and solver: the mean crest-to-trough height and the first three harmonic
 amplitudes (least-squares fit at w, 2w, 3w, w = 2 pi/T0), all over H0;
 with two runs, the RMSE of the first's elevation against the second's over
-the window as a fraction of H0 (no time shift: the paddle and the inlet
-both start at t = 0 at x = 0, ramped over one period), their first
-harmonic ratio (first over second) and the time lag (within half a period)
-that would align them (positive: the first run's wave arrives late). Each run's solver CPU and
+the window as a fraction of H0, their first harmonic ratio (first over
+second) and the time lag (within half a period) that would align them
+still (positive: the first run's wave arrives late). The first run is
+shifted in time by the lag of its first harmonic at the gauge nearest the
+paddle (x = 5 m; align_lag, --no-align: none): picinFoam's paddle and
+interFoam's inlet condition start the waves at phases about T0/4 apart. Each run's solver CPU and
 wall time come from the last ExecutionTime/ClockTime of its log.
 Summary lines are "key value".
 
@@ -103,6 +105,15 @@ def wave_height(t, eta, T):
     return float(np.mean(hs)) if hs else float("nan")
 
 
+def phase_lag(t, a, b, omega):
+    """The time by which a's first harmonic follows b's (within half a
+    period; positive: a is late)."""
+    M = np.array([np.ones_like(t), np.cos(omega * t), np.sin(omega * t)]).T
+    (_, ca, sa), (_, cb, sb) = (np.linalg.lstsq(M, e, rcond=None)[0] for e in (a, b))
+    d = np.arctan2(sa, ca) - np.arctan2(sb, cb)
+    return ((d + np.pi) % (2 * np.pi) - np.pi) / omega
+
+
 def best_lag(t, a, b, T):
     """The shift s (|s| <= T/2) minimising the RMSE of a(t + s) - b(t)."""
     lags = np.linspace(-T / 2, T / 2, 1001)
@@ -133,6 +144,8 @@ def main():
                     type=lambda c: ("interFoam", c), help="an interFoam case")
     ap.add_argument("--periods", type=float, default=4)
     ap.add_argument("--plot")
+    ap.add_argument("--no-align", dest="align", action="store_false",
+                    help="no time shift of the first run")
     a = ap.parse_args()
     if not a.runs or len(a.runs) > 2:
         ap.error("give one or two runs (--pic CASE, --inter CASE)")
@@ -162,11 +175,26 @@ def main():
         print("%s_cpu %.1f" % (r["name"], cpu))
         print("%s_wall %.1f" % (r["name"], wall))
         print("%s_simTime %.3f" % (r["name"], r["t"][-1]))
+    # The paddle (picinFoam) and the inlet condition (interFoam) start their
+    # waves at different phases (picinFoam's about T0/4 later, measured at
+    # x = 5 m): the first run is shifted by the lag of its first harmonic
+    # behind the second's at the gauge nearest the paddle, so that the
+    # stations compare what the bar does (the seed aligns at station 3)
+    shift = 0.0
+    if len(runs) == 2 and a.align:
+        x0 = round(gauge_x(p)[0], 6)
+        e1, e2 = (np.interp(grid, r["t"], r["s"][x0]) for r in runs)
+        shift = phase_lag(grid, e1, e2, omega)
+        print("align_lag %.4f" % shift)
+        grid1 = grid + shift
+        if grid1[-1] > runs[0]["t"][-1]:
+            grid = grid - (grid1[-1] - runs[0]["t"][-1])
     for label, key in STATIONS:
         tag = label.replace(" ", "")
         on_grid = []
-        for r in runs:
-            eta = np.interp(grid, r["t"], r["s"][round(r["p"][key], 6)])
+        for i, r in enumerate(runs):
+            eta = np.interp(grid + (shift if i == 0 else 0.0), r["t"],
+                            r["s"][round(r["p"][key], 6)])
             on_grid.append(eta)
             A = harmonics(grid, eta, omega)
             print("%s_%s_H %.4f" % (r["name"], tag, wave_height(grid, eta, T0) / H0))
@@ -180,10 +208,10 @@ def main():
             print("%s_A1ratio %.4f" % (tag, ratio))
             print("%s_lag %.4f" % (tag, best_lag(grid, e1, e2, T0)))
     if a.plot:
-        plot(a.plot, runs, t_end)
+        plot(a.plot, runs, t_end, shift)
 
 
-def plot(path, runs, t_end):
+def plot(path, runs, t_end, shift=0.0):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -191,12 +219,14 @@ def plot(path, runs, t_end):
     H0, T0 = p["H0"], p["T0"]
     fig, axes = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
     for ax, (label, key) in zip(axes, STATIONS):
-        for r, style in zip(runs, ("C0-", "C3--")):
-            t, eta = r["t"], r["s"][round(r["p"][key], 6)]
+        for i, (r, style) in enumerate(zip(runs, ("C0-", "C3--"))):
+            s = shift if i == 0 else 0.0
+            t, eta = r["t"] - s, r["s"][round(r["p"][key], 6)]
             m = t >= t_end - 8 * T0
             ax.plot(t[m] / T0, eta[m] / H0, style, lw=1.2,
-                    label="%s, dx = %g m, dz = %.4g m" % (
-                        r["solver"], r["p"]["dx"], r["p"]["dz"]))
+                    label="%s, dx = %g m, dz = %.4g m%s" % (
+                        r["solver"], r["p"]["dx"], r["p"]["dz"],
+                        ", shifted by %.3f s" % -s if s else ""))
         ax.set_title("%s, x = %.2f m" % (label, p[key]), fontsize=10)
         ax.set_ylabel("eta / H0")
         ax.grid(alpha=0.3)

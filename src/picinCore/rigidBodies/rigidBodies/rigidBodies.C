@@ -470,9 +470,30 @@ void Foam::rigidBodies::updateSolids(picinSolver&)
 void Foam::rigidBodies::endStep(picinSolver&)
 {
     const Time& runTime = picin_.mesh().time();
+    const uniformGrid& grid = picin_.grid();
+    const scalar mp =
+        picin_.rho()*grid.cellVolume()/picin_.particles().particlesPerCell();
+    const label e = grid.emptyDir();
     forAll(bodies_, bi)
     {
         rigidBody& b = bodies_[bi];
+
+        // The momentum the body gave the particles it pushed out
+        // (solidGeometry::keepOut) is taken from the body, so that the
+        // push conserves momentum. In ./Alltest bodies' momentum balance
+        // (2026-12-15) the residual fell from 0.022 to 0.016 of the net
+        // weight impulse at rho_s/rho = 10, and from 0.472 to 0.469 at 0.1:
+        // the light body's residual has another cause
+        vector dU, dMoment;
+        picin_.solids().pushed(b.shape(), dU, dMoment);
+        const vector P(mp*dU);
+        const vector M(mp*(dMoment - (b.centre() ^ dU)));
+        b.kick
+        (
+            -P/b.mass(),
+            e >= 0 && b.momentOfInertia() > 0 ? -M[e]/b.momentOfInertia() : 0
+        );
+
         const vector X0(b.displacement());
         const scalar angle0 = b.angle();
         b.advance(runTime.deltaTValue(), picin_.grid());

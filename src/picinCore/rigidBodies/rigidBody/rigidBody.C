@@ -363,6 +363,16 @@ const Foam::vector& Foam::rigidBody::updateExternalForce
 }
 
 
+void Foam::rigidBody::kick(const vector& dV, const scalar dOmega)
+{
+    Vnew_ += constrain(dV);
+    if (pitchFree_)
+    {
+        omegaNew_ += dOmega;
+    }
+}
+
+
 void Foam::rigidBody::advance(const scalar dt, const uniformGrid& grid)
 {
     V_ = constrain(Vnew_);

@@ -254,6 +254,10 @@ public:
             //- The shape at the current displacement and angle
             void place();
 
+            //- Add dV (free directions) and dOmega (when pitch is free) to
+            //  the velocity of the step being taken
+            void kick(const vector& dV, const scalar dOmega);
+
             //- End of the step: V takes the new velocity, X moves over dt,
             //  stopped at the grid's walls along free directions (the body
             //  stops there, its velocity into the wall removed)

@@ -419,6 +419,8 @@ void Foam::solidGeometry::attach(const solidShape& s)
     movingOmega_.append(0);
     movingCentre_.append(Zero);
     movingCount_.append(0);
+    movingPush_.append(Zero);
+    movingPushMoment_.append(Zero);
 }
 
 
@@ -433,6 +435,8 @@ void Foam::solidGeometry::detach(const solidShape& s)
             movingOmega_.remove(i);
             movingCentre_.remove(i);
             movingCount_.remove(i);
+            movingPush_.remove(i);
+            movingPushMoment_.remove(i);
             return;
         }
     }
@@ -466,6 +470,26 @@ Foam::label Foam::solidGeometry::nMoved(const solidShape& s) const
         if (moving_[i] == &s) return movingCount_[i];
     }
     return 0;
+}
+
+
+void Foam::solidGeometry::pushed
+(
+    const solidShape& s,
+    vector& dU,
+    vector& dMoment
+) const
+{
+    dU = Zero;
+    dMoment = Zero;
+    forAll(moving_, i)
+    {
+        if (moving_[i] == &s)
+        {
+            dU = returnReduce(movingPush_[i], sumOp<vector>());
+            dMoment = returnReduce(movingPushMoment_[i], sumOp<vector>());
+        }
+    }
 }
 
 
@@ -642,6 +666,8 @@ Foam::label Foam::solidGeometry::keepOut(picinParticles& particles)
 {
     nMoved_ = 0;
     movingCount_ = 0;
+    movingPush_ = Zero;
+    movingPushMoment_ = Zero;
     if (!any())
     {
         return 0;
@@ -681,10 +707,22 @@ Foam::label Foam::solidGeometry::keepOut(picinParticles& particles)
             const scalar depth = gap - dist;
             particles.moveTo(i, x[i] + (depth + min(depth, hMin))*n);
 
-            // No velocity into the solid relative to the solid's
+            // No velocity into the solid relative to the solid's; a
+            // moving solid gives the particle that momentum (its body
+            // takes it back: rigidBodies::endStep)
             const scalar un = u[i] & n;
             const scalar Un = Us & n;
-            if (un < Un) u[i] += (Un - un)*n;
+            if (un < Un)
+            {
+                const vector du((Un - un)*n);
+                u[i] += du;
+                if (id >= fixed_.size())
+                {
+                    const label j = id - fixed_.size();
+                    movingPush_[j] += du;
+                    movingPushMoment_[j] += x[i] ^ du;
+                }
+            }
             moved = true;
         }
         if (moved) ++nMoved_;

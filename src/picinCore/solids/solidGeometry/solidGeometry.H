@@ -91,6 +91,12 @@ class solidGeometry
         //- Particles each moving solid moved out in the last keepOut
         DynamicList<label> movingCount_;
 
+        //- Per moving solid, the sums over the particles it pushed out in
+        //  the last keepOut of their velocity changes and of the moments
+        //  of those about the origin (x ^ du)
+        DynamicList<vector> movingPush_;
+        DynamicList<vector> movingPushMoment_;
+
         //- Open fractions, solid velocities and cell fractions now
         FixedList<scalarField, 3> open_;
         FixedList<scalarField, 3> uSolid_;
@@ -297,6 +303,17 @@ public:
 
             //- Of those, the particles moving solid s moved
             label nMoved(const solidShape& s) const;
+
+            //- The velocity changes keepOut gave the particles moving
+            //  solid s pushed, summed (dU), and their moments about the
+            //  origin (dMoment): times the particle mass, the momentum the
+            //  solid gave them
+            void pushed
+            (
+                const solidShape& s,
+                vector& dU,
+                vector& dMoment
+            ) const;
 };
 
 

@@ -109,14 +109,18 @@ def courantMax(text):
 
 
 def obstacle(args):
-    # Limits per maxCo, measured on tutorials/damBreak/picinFoam to 1 s
-    # (2026-12-15): level-set volume at most 1.43, 1.74 and 3.53% below
-    # the start, the potential-energy history 2.7% and 7.4% (of the
-    # energy released) from maxCo 0.5's. The volume limits are the
-    # measured values with a margin (the issue's target, 1% at maxCo 5, is
-    # not met); the history limits follow a first-order error in time,
-    # 4 and 10 times maxCo 0.5's steps.
-    limits = {0.5: (0.02, None), 2: (0.025, 0.05), 5: (0.045, 0.12)}
+    # Limits per maxCo on tutorials/damBreak/picinFoam, (level-set volume
+    # loss, potential-energy history against maxCo 0.5's as a fraction of
+    # the energy released). Measured (2026-12-15): to 1 s the volume falls
+    # by at most 1.42, 0.90 and 0.83% at maxCo 0.5, 2 and 5, the history
+    # is 2.1% and 7.1% off; to 2 s 1.36, 1.08 and 1.20%, 2.2% and 8.3%.
+    # To 1 s maxCo 5 is held to the issue's 1%; the other volume limits
+    # are the measured values with a margin; the history limits follow a
+    # first-order error in time, 4 and 10 times maxCo 0.5's steps.
+    if args.long:
+        limits = {0.5: (0.02, None), 2: (0.015, 0.05), 5: (0.015, 0.12)}
+    else:
+        limits = {0.5: (0.02, None), 2: (0.015, 0.05), 5: (0.01, 0.12)}
     ref = balance(args.cases[0])
     released = ref[0, 8] - ref[:, 8].min()
     for case in args.cases:
@@ -165,6 +169,8 @@ def main():
     s.add_argument("--steps", type=int, required=True)
     o = sub.add_parser("obstacle")
     o.add_argument("cases", nargs=3)
+    o.add_argument("--long", action="store_true",
+                   help="the long form's limits (to 2 s)")
     args = p.parse_args()
     {"sloshing": sloshing, "obstacle": obstacle}[args.what](args)
     sys.exit(1 if failed else 0)

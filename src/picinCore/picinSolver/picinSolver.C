@@ -19,13 +19,23 @@ namespace Foam
     defineTypeNameAndDebug(picinSolver, 0);
 
     //- Courant number up to which densityCorrection is the fraction
-    //  relaxed per step; beyond it, per this many cells of motion. The
+    //  relaxed per step. Beyond it, with m = Co/densityRelaxCo, the
+    //  fraction is 1 - (1 - densityCorrection)^(m^2) and a particle may be
+    //  displaced by densityShift*m cells (at most maxDensityShift). The
     //  default 0.05 was chosen at maxCo 0.5 (Martin & Moyce volume drift,
-    //  flume wave damping); relaxed per step, ten times fewer steps at
-    //  maxCo 5 relax ten times less: tutorials/damBreak's level-set volume
-    //  fell by 8.5% at maxCo 5 against 1.7% at maxCo 0.5, by 2.5% with the
-    //  relaxation per cell of motion
+    //  flume wave damping), which this leaves as it is. Particles that
+    //  converge on a wall within one long step are compressed more than
+    //  in m short ones: tutorials/damBreak to 1 s at maxCo 5 lost at most
+    //  8.5% of its level-set volume relaxed per step, 3.2% per half cell of
+    //  motion (exponent m, the quarter-cell shift), 2.5% with the shift
+    //  of m/4 cells, 2.1% with the exponent m^2, 0.83% with both
+    //  (maxCo 2: 1.71% before, 0.90%; 2026-12-15)
     static const scalar densityRelaxCo = 0.5;
+
+    //- Displacement of the density correction per step, in cells, per
+    //  densityRelaxCo of motion, and at most
+    static const scalar densityShift = 0.25;
+    static const scalar maxDensityShift = 1;
 
     //- Redos of one step at most (one has sufficed in tutorials/damBreak)
     static const label maxStepRedos = 3;
@@ -1260,16 +1270,16 @@ void Foam::picinSolver::correctParticleDensity()
         uOld_[d].swap(U_.u(d));
         validSave_[d].swap(U_.valid(d));
     }
-    // The density errors grow with the particles' motion: relax the same
-    // fraction per densityRelaxCo of it
+    // The density errors grow with the particles' motion: beyond
+    // densityRelaxCo, relax more and displace further (densityRelaxCo)
     scalar rateMax, rateMean;
     particles_.courantRates(rateMax, rateMean);
     const scalar Co = rateMax*mesh_.time().deltaTValue();
+    const scalar motion = max(Co/densityRelaxCo, scalar(1));
     const scalar relax =
-        Co > densityRelaxCo
-      ? 1 - pow(1 - densityRelax_, Co/densityRelaxCo)
-      : densityRelax_;
-    projection_.solveDensity(U_, surface_, q_, relax);
+        motion > 1 ? 1 - pow(1 - densityRelax_, sqr(motion)) : densityRelax_;
+    const scalar shift = min(densityShift*motion, maxDensityShift);
+    projection_.solveDensity(U_, surface_, q_, relax, shift);
     U_.extrapolate(2);
     U_.closeSolids();
     U_.closeOpen();

@@ -431,7 +431,8 @@ Foam::solverPerformance Foam::pressureProjection::solveDensity
     faceVelocity& D,
     const freeSurface& surface,
     volScalarField& q,
-    const scalar relax
+    const scalar relax,
+    const scalar maxShift
 )
 {
     // Laplacian(q) = relax (alpha - 1) in the liquid, q = 0 at the surface:
@@ -502,10 +503,10 @@ Foam::solverPerformance Foam::pressureProjection::solveDensity
     }
     correctFaces(D, surface, q, -1, false);
 
-    // At most a quarter cell per correction
+    // At most maxShift cells per correction
     for (direction d = 0; d < 3; ++d)
     {
-        const scalar dMax = 0.25*grid_.spacing()[d];
+        const scalar dMax = maxShift*grid_.spacing()[d];
         scalarField& dd = D.u(d);
         forAll(dd, idx)
         {

@@ -155,13 +155,15 @@ public:
 
         //- Particle density correction: solve Laplacian(q) = relax
         //  (alpha - 1) with q = 0 at the surface and put the displacement
-        //  grad(q) on the faces of D (valid next to liquid)
+        //  grad(q), at most maxShift cells, on the faces of D (valid next
+        //  to liquid)
         solverPerformance solveDensity
         (
             faceVelocity& D,
             const freeSurface& surface,
             volScalarField& q,
-            const scalar relax
+            const scalar relax,
+            const scalar maxShift
         );
 
         //- Largest |div u| h over liquid cells (after projection: ~ the

@@ -113,7 +113,7 @@ def obstacle(args):
     # loss, potential-energy history against maxCo 0.5's as a fraction of
     # the energy released). Measured (2026-12-15): to 1 s the volume falls
     # by at most 1.42, 0.90 and 0.83% at maxCo 0.5, 2 and 5, the history
-    # is 2.1% and 7.1% off; to 2 s 1.36, 1.08 and 1.20%, 2.2% and 8.3%.
+    # is 2.5% and 6.9% off; to 2 s 1.36, 1.08 and 1.20%.
     # To 1 s maxCo 5 is held to the issue's 1%; the other volume limits
     # are the measured values with a margin; the history limits follow a
     # first-order error in time, 4 and 10 times maxCo 0.5's steps.

@@ -518,6 +518,9 @@ void Foam::picinParticles::courantRates
     const vector& rh = grid_.rSpacing();
     maxRate = 0;
     scalar sum = 0;
+    // max() drops a NaN (every comparison with it is false): the plain sum
+    // of the components carries one through, for checkStep()
+    scalar all = 0;
     forAll(u_, i)
     {
         const vector& u = u_[i];
@@ -525,12 +528,18 @@ void Foam::picinParticles::courantRates
             max(max(mag(u.x())*rh.x(), mag(u.y())*rh.y()), mag(u.z())*rh.z());
         maxRate = max(maxRate, r);
         sum += r;
+        all += u.x() + u.y() + u.z();
     }
     label n = u_.size();
     reduce(maxRate, maxOp<scalar>());
     reduce(sum, sumOp<scalar>());
+    reduce(all, sumOp<scalar>());
     reduce(n, sumOp<label>());
     meanRate = n ? sum/n : 0;
+    if (!std::isfinite(all))
+    {
+        meanRate = all;
+    }
 }
 
 
@@ -548,7 +557,8 @@ void Foam::picinParticles::checkFinite(const word& where) const
         )
         {
             FatalErrorInFunction
-                << "Particle " << i << " has a non-finite "
+                << "Particle " << id_[i] << " (cell "
+                << grid_.cellLabel(cell_[i]) << ") has a non-finite "
                 << "position " << x << " or velocity " << u
                 << " after " << where << nl
                 << "    The solution has diverged: reduce maxCo or maxDeltaT"

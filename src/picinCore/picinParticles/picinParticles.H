@@ -274,7 +274,8 @@ public:
             //- Move particle i to x (e.g. pushed by a solid) and relocate it
             inline void moveTo(const label i, const point& x);
 
-            //- Largest |u_d|/h_d and the mean over particles
+            //- Largest |u_d|/h_d and the mean over particles (the mean is
+            //  not finite when a velocity is not)
             void courantRates(scalar& maxRate, scalar& meanRate) const;
 
             //- FatalError if any velocity or position is not finite

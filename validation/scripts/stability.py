@@ -133,6 +133,15 @@ def obstacle(args):
         check(tag + ".finished", ok, "%d steps" % steps(text))
         if not ok:
             continue
+        # The progress line: the end time reached, with the particles
+        # and the volume change
+        prog = re.findall(r"Progress: t = (\S+) of (\S+) s \(([0-9.]+)%\)"
+                          r".*?(\d+) particles, level-set volume (\S+)%",
+                          text)
+        ok = bool(prog) and float(prog[-1][2]) == 100 \
+            and int(prog[-1][3]) == int(d[-1, 1])
+        check(tag + ".progress", ok,
+              "last progress line %s" % (prog[-1:] or "missing"))
         cmax = courantMax(text)
         check(tag + ".courant", cmax <= co*(1 + 1e-9),
               "largest particle Courant number %.4f (maxCo %g)" % (cmax, co))

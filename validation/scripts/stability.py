@@ -83,7 +83,7 @@ def sloshing(args):
     # The total: what is left when the motion has died is the potential
     # energy of the particles' arrangement, which the density correction
     # reshuffles (a centroid moving by micrometres): block means rose by
-    # up to 1.9% (50 x 30 grid, Courant-controlled step) and 3.5%
+    # up to 2.4% (50 x 30 grid, 10^4 steps) and 3.5%
     # (100 x 60, fixed step, 10^5 steps, after the motion had died) of the wave energy
     # above an earlier block (2026-12-15). 5% of the wave energy stays
     # above that.

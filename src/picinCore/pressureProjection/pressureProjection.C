@@ -8,7 +8,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "pressureProjection.H"
-#include "lduPrimitiveMesh.H"
+#include "compactMatrix.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -217,10 +217,7 @@ Foam::solverPerformance Foam::pressureProjection::solveLiquid
         }
     }
 
-    lduPrimitiveMesh rows(nRows, lower, upperAddr, Pstream::worldComm, true);
-    lduMatrix matrix(rows);
-    scalarField& d = matrix.diag();
-    d.setSize(nRows);
+    scalarField d(nRows);
     scalarField b(nRows);
     scalarField xc(nRows);
     forAll(compact_, celli)
@@ -233,19 +230,10 @@ Foam::solverPerformance Foam::pressureProjection::solveLiquid
             xc[r] = x[celli];
         }
     }
-    matrix.upper().transfer(coeffs);
-
-    const FieldField<Field, scalar> noCoeffs(0);
-    const lduInterfaceFieldPtrsList noInterfaces(0);
-    const solverPerformance perf =
-        lduMatrix::solver::New
-        (
-            psi.name(), matrix, noCoeffs, noCoeffs, noInterfaces, settings
-        )->solve(xc, b);
-    if (lduMatrix::debug || solverPerformance::debug)
-    {
-        perf.print(Info.masterStream(Pstream::worldComm));
-    }
+    const solverPerformance perf = compactMatrix::solve
+    (
+        psi.name(), lower, upperAddr, coeffs, d, b, xc, settings
+    );
 
     forAll(compact_, celli)
     {

@@ -8,8 +8,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "viscousDiffusion.H"
-#include "lduPrimitiveMesh.H"
-#include "lduMatrix.H"
+#include "compactMatrix.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -170,26 +169,17 @@ Foam::solverPerformance Foam::viscousDiffusion::solveImplicit
     }
     scalarField x(b);
 
-    lduPrimitiveMesh rows
+    labelList lo;
+    labelList up;
+    scalarField cf;
+    lo.transfer(lower);
+    up.transfer(upper);
+    cf.transfer(coeff);
+    const solverPerformance perf = compactMatrix::solve
     (
-        nRows,
-        lower,
-        upper,
-        Pstream::worldComm,
-        true
+        "U" + word(vector::componentNames[d]), lo, up, cf, diag, b, x,
+        settings_
     );
-    lduMatrix matrix(rows);
-    matrix.diag() = diag;
-    matrix.upper() = coeff;
-
-    const FieldField<Field, scalar> noCoeffs(0);
-    const lduInterfaceFieldPtrsList noInterfaces(0);
-    const solverPerformance perf =
-        lduMatrix::solver::New
-        (
-            "U" + word(vector::componentNames[d]), matrix, noCoeffs,
-            noCoeffs, noInterfaces, settings_
-        )->solve(x, b);
 
     forAll(row, i)
     {

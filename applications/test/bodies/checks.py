@@ -103,9 +103,20 @@ def sinking(a):
     tw, vw = t[w], v[w]
     n = len(vw)//2
     v1, v2 = vw[:n].mean(), vw[n:].mean()
-    check(a.name + ".steady", n > 10 and abs(v2/v1 - 1) < 0.03,
-          "mean velocity %.4f m/s and %.4f m/s over the two halves of the descent between y = %g and %g m"
-          " (%.2f%%, limit 3%%)" % (v1, v2, a.lower, a.upper, 100*abs(v2/v1 - 1)))
+    # Steady: over the lower half of the descent the net force on the box
+    # has fallen below 2% of its weight less buoyancy (released, it
+    # accelerates at (rho_s - rho)/(rho_s + C_a rho) g, 0.55 of that for a
+    # square's added mass C_a ~ 1.2): the mean acceleration there, a
+    # straight line through v(t), against g (rho_s - rho)/rho_s
+    accel = abs(np.polyfit(tw[n:], vw[n:], 1)[0]) if n > 10 else float("inf")
+    head = open(os.path.join(a.case, "postProcessing", a.body, "0", "body.dat")).read()
+    m = re.search(r"mass ([0-9.eE+-]+) kg, volume ([0-9.eE+-]+) m", head)
+    rhoS = float(m.group(1))/float(m.group(2))
+    gNet = 9.81*(rhoS - a.rho)/rhoS
+    check(a.name + ".steady", accel < 0.02*gNet,
+          "mean velocity %.4f m/s and %.4f m/s over the two halves of the descent between y = %g and %g m;"
+          " acceleration over the lower half %.3g m/s2 = %.2f%% of g (rho_s - rho)/rho_s = %.3g m/s2 (limit 2%%)"
+          % (v1, v2, a.lower, a.upper, accel, 100*accel/gNet, gNet))
     check(a.name + ".bed", bottom.min() >= -1e-9 and abs(v[-1]) < 1e-12 and abs(bottom[-1]) < 1e-6,
           "lowest bottom %.3g m above the bed at %g m, at the end on the bed at %.3g m with velocity %.3g m/s"
           % (bottom.min(), a.bed, bottom[-1], v[-1]))
@@ -206,6 +217,7 @@ def main():
     for k in ("name", "case", "body"): p.add_argument(k)
     for k in ("half", "lower", "upper"): p.add_argument("--" + k, type=float, required=True)
     p.add_argument("--bed", type=float, default=0.0)
+    p.add_argument("--rho", type=float, default=1000.0)
     p = sub.add_parser("stable")
     for k in ("name", "case", "body"): p.add_argument(k)
     for k in ("height", "end"): p.add_argument("--" + k, type=float, required=True)

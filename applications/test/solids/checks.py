@@ -148,6 +148,19 @@ def stillWater(a):
     check(a.name + ".noParticleInSolid", nIn == 0,
           "%d of %d particles inside a solid at t = %g" % (nIn, len(X), t))
 
+    # The gauges read the surface height over the solids: still water
+    # stands at the level it was set to, to a tenth of a cell (the gauges
+    # integrate the water of the column: the bar's 0.0637 m, three cells,
+    # missing from their reading was the error this catches)
+    gauges = np.loadtxt(os.path.join(case.path, "postProcessing", "gauges", "0",
+                                     "surfaceElevation.dat"))
+    dz = np.diff(np.unique(np.round(C[:, 1], 9))).min()
+    late = gauges[gauges[:, 0] >= a.settle]
+    worst = np.abs(late[:, 1:]).max(axis=0)
+    check(a.name + ".gaugeLevel", worst.max() < 0.1 * dz,
+          "largest |eta| at the gauges (flat bed, slope, crest) %s m (limit a tenth of a cell, %.3g m)"
+          % (" ".join("%.2g" % w for w in worst), 0.1 * dz))
+
     moved = [int(m) for m in re.findall(r"moved out of solids: (\d+)", log)]
     print("INFO: %s particles moved out of solids in %d of %d steps, %d in all"
           % (a.name, len(moved), steps, sum(moved)))

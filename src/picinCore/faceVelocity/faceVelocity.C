@@ -205,16 +205,82 @@ void Foam::faceVelocity::extrapolate(const label nLayers)
 }
 
 
-void Foam::faceVelocity::constrain()
+bool Foam::faceVelocity::submergedCell
+(
+    const List<bool>& liquid,
+    const label c
+) const
 {
+    if (!liquid[c])
+    {
+        return false;
+    }
+    const scalarField& cf = solids_.cellFraction();
+    const labelVector n(grid_.n());
+    const labelVector ijk(grid_.ijk(c));
+    label stride = 1;
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (grid_.solved(d))
+        {
+            if (ijk[d] > 0 && !liquid[c - stride] && cf[c - stride] > 0)
+            {
+                return false;
+            }
+            if (ijk[d] < n[d] - 1 && !liquid[c + stride] && cf[c + stride] > 0)
+            {
+                return false;
+            }
+        }
+        stride *= n[d];
+    }
+    return true;
+}
+
+
+void Foam::faceVelocity::constrain(const List<bool>& liquid)
+{
+    // Closed faces carry the solid's velocity. Partly open faces between
+    // liquid cells keep the fluid's: the projection's flux is
+    // A u + (1 - A) uSolid, and blending the face velocity as well slowed
+    // the fluid in cut cells (a standing wave 0.1 m deep over a cut-cell
+    // bed ran as over 0.0957 m, its period 2.7% long, and lost half its
+    // height in 10 periods). Within a cell of the surface, where the
+    // level set of a cut cell is its neighbours', the velocity is blended,
+    // u = A u + (1 - A) uSolid: with the fluid's velocity the water at rest
+    // against a steep beach through the surface was stirred to 0.038 m/s
+    // (0.015 m/s blending the faces that touch a cell not liquid, 0.0015
+    // m/s blending every partly open face). Faces inside a fixed solid keep
+    // the fluid's velocity extrapolated into them, so that the
+    // interpolation next to the solid sees free slip as at the mesh's own
+    // walls
+    const bool anyLiquid = liquid.size();
     for (direction d = 0; d < 3; ++d)
     {
         scalarField& ud = u_[d];
         const scalarField& A = solids_.open(d);
         const scalarField& us = solids_.uSolid(d);
+        const List<bool>& inside = solids_.fixedInterior(d);
+        const bool anyInside = inside.size();
+        const labelVector n(grid_.n());
+        const label stride = (d == 0 ? 1 : (d == 1 ? n.x() : n.x()*n.y()));
         forAll(ud, idx)
         {
-            if (A[idx] < 1)
+            if (A[idx] >= 1)
+            {
+                continue;
+            }
+            if (A[idx] <= 0)
+            {
+                if (!(anyInside && inside[idx])) ud[idx] = us[idx];
+                continue;
+            }
+            const labelVector f(grid_.faceIJK(d, idx));
+            const label hi = grid_.index(f);
+            const bool submerged =
+                anyLiquid && f[d] > 0 && f[d] < n[d]
+             && submergedCell(liquid, hi) && submergedCell(liquid, hi - stride);
+            if (!submerged)
             {
                 ud[idx] = A[idx]*ud[idx] + (1 - A[idx])*us[idx];
             }

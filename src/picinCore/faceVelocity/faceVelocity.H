@@ -75,6 +75,12 @@ class faceVelocity
         List<bool> queued_;
 
 
+    // Private Member Functions
+
+        //- Liquid cell c with every face neighbour liquid or wholly solid
+        bool submergedCell(const List<bool>& liquid, const label c) const;
+
+
 public:
 
     // Constructors
@@ -151,9 +157,12 @@ public:
         //- Extrapolate valid values into invalid faces, nLayers deep
         void extrapolate(const label nLayers);
 
-        //- Set closed faces (open == 0) to the solid velocity and blend
-        //  partly open faces: u = A u + (1 - A) uSolid
-        void constrain();
+        //- Set closed faces (open == 0) to the solid velocity, except
+        //  those inside a fixed solid (they keep the fluid's, extrapolated:
+        //  free slip); partly open faces between submerged cells (liquid,
+        //  every face neighbour liquid or solid) keep the fluid's velocity,
+        //  the others are blended: u = A u + (1 - A) uSolid
+        void constrain(const List<bool>& liquid);
 
         //- Scale partly open faces by their open fraction (solids at rest:
         //  for displacement fields)

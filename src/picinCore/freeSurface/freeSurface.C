@@ -457,14 +457,16 @@ void Foam::freeSurface::update
 }
 
 
-Foam::scalar Foam::freeSurface::columnDepth
+template<class CellValue>
+Foam::scalar Foam::freeSurface::columnSum
 (
     const point& p,
     const direction up,
-    const bool particleVolume
+    const CellValue& value
 ) const
 {
     const labelVector n(grid_.n());
+    const scalar zLo = grid_.origin()[up];
     const scalar hUp = grid_.spacing()[up];
 
     // The lower column and the fractions per direction
@@ -477,7 +479,7 @@ Foam::scalar Foam::freeSurface::columnDepth
     }
 
     // Horizontal directions: multilinear weights of the 1, 2 or 4 columns
-    scalar depth = 0;
+    scalar sum = 0;
     const label m0 = (up == 0 ? 1 : 0);
     const label m1 = (up == 2 ? 1 : 2);
     const label c0 = grid_.solved(m0) ? 1 : 0;
@@ -496,23 +498,66 @@ Foam::scalar Foam::freeSurface::columnDepth
             {
                 const label idx = grid_.index(c);
                 if (grid_.cellLabel(idx) < 0) continue;
-                const scalar fr = cellFraction_ ? (*cellFraction_)[idx] : 1;
-                if (particleVolume)
-                {
-                    col += fr*alpha_[idx];
-                }
-                else
-                {
-                    col +=
-                        interior_[idx]
-                      ? fr
-                      : fr*min(max(alpha_[idx], scalar(0)), scalar(1));
-                }
+                col += value(idx, zLo + (c[up] + 0.5)*hUp);
             }
-            depth += w*col*hUp;
+            sum += w*col;
         }
     }
-    return depth;
+    return sum;
+}
+
+
+Foam::scalar Foam::freeSurface::columnDepth
+(
+    const point& p,
+    const direction up,
+    const bool particleVolume
+) const
+{
+    const scalarField* cf = cellFraction_;
+    const scalar hUp = grid_.spacing()[up];
+    return columnSum
+    (
+        p,
+        up,
+        [&](const label idx, const scalar)
+        {
+            const scalar fr = cf ? (*cf)[idx] : 1;
+            if (particleVolume)
+            {
+                return fr*alpha_[idx]*hUp;
+            }
+            return
+                interior_[idx]
+              ? fr*hUp
+              : fr*min(max(alpha_[idx], scalar(0)), scalar(1))*hUp;
+        }
+    );
+}
+
+
+Foam::scalar Foam::freeSurface::columnSolid
+(
+    const point& p,
+    const direction up,
+    const scalar below
+) const
+{
+    if (!cellFraction_)
+    {
+        return 0;
+    }
+    const scalarField& cf = *cellFraction_;
+    const scalar hUp = grid_.spacing()[up];
+    return columnSum
+    (
+        p,
+        up,
+        [&](const label idx, const scalar z)
+        {
+            return z < below ? (1 - cf[idx])*hUp : scalar(0);
+        }
+    );
 }
 
 

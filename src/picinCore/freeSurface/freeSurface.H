@@ -154,6 +154,17 @@ class freeSurface
         //- Liquid and interior flags from the level set
         void markLiquid();
 
+        //- Sum over the cells of the vertical column through p (up along
+        //  -g) of value(structured cell index, height of its centre),
+        //  multilinear between the neighbouring columns
+        template<class CellValue>
+        scalar columnSum
+        (
+            const point& p,
+            const direction up,
+            const CellValue& value
+        ) const;
+
         //- Mark the cells of the 3^nDim block around ijk (in the box)
         void markBlock(const labelVector& ijk, List<bool>& mark) const;
 
@@ -252,6 +263,15 @@ public:
             const point& p,
             const direction up,
             const bool particleVolume = false
+        ) const;
+
+        //- Height of solid in the same column (the cells' solid fractions)
+        //  in the cells whose centres lie below the height 'below'
+        scalar columnSolid
+        (
+            const point& p,
+            const direction up,
+            const scalar below
         ) const;
 
         //- alpha.water of the mesh cells: 1 in interior cells, elsewhere

@@ -1049,10 +1049,13 @@ void Foam::picinSolver::updateSolids()
 
 void Foam::picinSolver::particleToGrid()
 {
+    // The liquid cells of the particles now, for the faces near the surface
+    // (the surface does not depend on the face velocities)
+    reconstructSurface();
     startClock();
     transfer_->particleToGrid(particles_, U_);
     U_.extrapolate(nExtrapolate_);
-    U_.constrain();
+    U_.constrain(surface_.liquid());
     for (direction d = 0; d < 3; ++d)
     {
         uOld_[d] = U_.u(d);
@@ -1129,7 +1132,7 @@ void Foam::picinSolver::project()
         projection_.solve(U_, surface_, p_, rho_, kickDeltaT_);
     }
     U_.extrapolate(nExtrapolate_);
-    U_.constrain();
+    U_.constrain(surface_.liquid());
     stopClock(PRESSURE);
 }
 

@@ -162,14 +162,21 @@ Foam::functionObjects::waveGauges::elevation() const
     const freeSurface& surface = picin_.currentSurface();
     tmp<scalarField> teta(new scalarField(gauges_.size()));
     scalarField& eta = teta.ref();
+    const bool level = stillWaterLevel_ > -GREAT;
     forAll(gauges_, i)
     {
         eta[i] = surface.columnDepth(gauges_[i], up_, particleVolume_);
+        if (level)
+        {
+            // The surface stands on the solid under the water too
+            eta[i] +=
+                surface.columnSolid(gauges_[i], up_, stillWaterLevel_);
+        }
     }
     reduce(eta, sumOp<scalarField>());
     forAll(eta, i)
     {
-        if (stillWaterLevel_ > -GREAT)
+        if (level)
         {
             eta[i] += picin_.grid().origin()[up_] - stillWaterLevel_;
         }

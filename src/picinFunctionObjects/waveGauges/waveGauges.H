@@ -21,8 +21,10 @@ Description
 
     The still water depth is that of the start time, unless
     stillWaterLevel (the height of the still surface, along -g) is given:
-    then eta = z_floor + depth - stillWaterLevel with z_floor the lowest
-    point of the grid (flat bottom).
+    then eta = z_floor + depth + solid - stillWaterLevel with z_floor the
+    lowest point of the grid and solid the height of solid in the column
+    below the still water level (a bar, a mound; the cells' solid fractions
+    in the cells whose centres lie below it).
 
     Written every time step (writeControl timeStep by default) to
     postProcessing/<name>/<startTime>/surfaceElevation.dat:

@@ -330,6 +330,48 @@ void Foam::solidGeometry::closeSolidCells
 }
 
 
+void Foam::solidGeometry::markFixedInterior()
+{
+    if (fixed_.empty())
+    {
+        return;
+    }
+    const labelVector n(grid_.n());
+    for (direction d = 0; d < 3; ++d)
+    {
+        List<bool>& inside = fixedInterior_[d];
+        inside.setSize(open_[d].size(), false);
+        if (!grid_.solved(d)) continue;
+        const labelVector nf(grid_.nFaces(d));
+        labelVector f;
+        for (f.z() = 0; f.z() < nf.z(); ++f.z())
+        {
+            for (f.y() = 0; f.y() < nf.y(); ++f.y())
+            {
+                for (f.x() = 0; f.x() < nf.x(); ++f.x())
+                {
+                    const label fi = grid_.faceIndex(d, f);
+                    if (open_[d][fi] > 0) continue;
+                    // The cells either side: f and f - e_d
+                    labelVector lo(f);
+                    lo[d] -= 1;
+                    bool fluid = false;
+                    for (const labelVector& c : {lo, f})
+                    {
+                        if (c[d] >= 0 && c[d] < n[d])
+                        {
+                            fluid =
+                                fluid || cellFraction_[grid_.index(c)] > 0;
+                        }
+                    }
+                    inside[fi] = !fluid;
+                }
+            }
+        }
+    }
+}
+
+
 Foam::vector Foam::solidGeometry::rigidVelocity
 (
     const label i,
@@ -407,6 +449,7 @@ Foam::solidGeometry::solidGeometry
     readFixed(dictName);
     openStatic_ = open_;
     cellFractionStatic_ = cellFraction_;
+    markFixedInterior();
 }
 
 

@@ -106,6 +106,10 @@ class solidGeometry
         FixedList<scalarField, 3> openStatic_;
         scalarField cellFractionStatic_;
 
+        //- Per face, true inside a fixed solid: closed, with no fluid in
+        //  the cells either side (empty without fixed solids)
+        FixedList<List<bool>, 3> fixedInterior_;
+
         //- Particles moved out of solids in the last keepOut
         label nMoved_;
 
@@ -137,6 +141,9 @@ class solidGeometry
             const labelVector& hi,
             const label owner
         );
+
+        //- Mark the faces inside the fixed solids (fixedInterior_)
+        void markFixedInterior();
 
         //- Velocity of moving solid i at x (zero for i < 0)
         vector rigidVelocity(const label i, const point& x) const;
@@ -206,6 +213,13 @@ public:
         const scalarField& openStatic(const direction d) const
         {
             return openStatic_[d];
+        }
+
+        //- Per face of direction d, true inside a fixed solid (closed,
+        //  no fluid either side); empty when there is no fixed solid
+        const List<bool>& fixedInterior(const direction d) const
+        {
+            return fixedInterior_[d];
         }
 
         //- The fixed solids

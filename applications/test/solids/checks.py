@@ -166,6 +166,42 @@ def stillWater(a):
           % (a.name, len(moved), steps, sum(moved)))
 
 
+def standingWave(a):
+    """Period and decay of the standing wave of cases/shallowWave: the mean of
+    the two end gauges (antinodes, in phase) fitted by a cosine of the
+    frequency that fits best (least squares over 0.8-1.2 times linear
+    theory's); its amplitude over the first and the last period"""
+    d = np.loadtxt(os.path.join(a.case, "postProcessing", "gauges", "0",
+                                "surfaceElevation.dat"))
+    t = d[:, 0]
+    e = 0.5 * (d[:, 1] + d[:, 3])
+    level = e.mean()
+    e = e - level
+    g, k = 9.81, 2 * np.pi / a.length
+    w0 = np.sqrt(g * k * np.tanh(k * a.depth))
+
+    def fit(w, m):
+        A = np.c_[np.cos(w * t[m]), np.sin(w * t[m]), np.ones(m.sum())]
+        r, res = np.linalg.lstsq(A, e[m], rcond=None)[:2]
+        return np.hypot(r[0], r[1]), (res[0] if len(res) else 0.0)
+
+    allT = np.ones_like(t, dtype=bool)
+    ws = np.linspace(0.8 * w0, 1.2 * w0, 4001)
+    w = ws[np.argmin([fit(wi, allT)[1] for wi in ws])]
+    T, T0 = 2 * np.pi / w, 2 * np.pi / w0
+    first = fit(w, t < T)[0]
+    last = fit(w, t > t[-1] - T)[0]
+    check(a.name + ".period", abs(T / T0 - 1) < a.period_tol,
+          "period %.4f s, linear theory at h = %g m %.4f s (%+.2f%%, limit %g%%)"
+          % (T, a.depth, T0, 100 * (T / T0 - 1), 100 * a.period_tol))
+    check(a.name + ".decay", last / first >= a.keep,
+          "amplitude over the last of %.0f periods %.3f of the first's (limit %g)"
+          % ((t[-1] - t[0]) / T, last / first, a.keep))
+    dz = a.cell
+    check(a.name + ".level", abs(level) < 0.1 * dz,
+          "mean elevation at the end gauges %.2g m (limit a tenth of a cell, %g m)" % (level, 0.1 * dz))
+
+
 def refused(a):
     sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
     from refusal import refused as refusedLog
@@ -182,10 +218,16 @@ def main():
     p.add_argument("--depth", type=float, required=True); p.add_argument("--polygons", required=True)
     p.add_argument("--limit", type=float, default=1e-3)
     p.add_argument("--settle", type=float, default=0.0)
+    p = sub.add_parser("standingWave"); p.add_argument("name"); p.add_argument("case")
+    p.add_argument("--depth", type=float, required=True); p.add_argument("--length", type=float, required=True)
+    p.add_argument("--cell", type=float, required=True)
+    p.add_argument("--period-tol", dest="period_tol", type=float, default=0.01)
+    p.add_argument("--keep", type=float, default=0.7)
     p = sub.add_parser("refused"); p.add_argument("name"); p.add_argument("case")
     p.add_argument("phrases", nargs="+")
     a = ap.parse_args()
-    {"fractions": fractions, "stillWater": stillWater, "refused": refused}[a.cmd](a)
+    {"fractions": fractions, "stillWater": stillWater, "standingWave": standingWave,
+     "refused": refused}[a.cmd](a)
     sys.exit(1 if nFail else 0)
 
 

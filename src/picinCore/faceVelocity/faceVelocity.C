@@ -245,20 +245,26 @@ void Foam::faceVelocity::constrain(const List<bool>& liquid)
     // A u + (1 - A) uSolid, and blending the face velocity as well slowed
     // the fluid in cut cells (a standing wave 0.1 m deep over a cut-cell
     // bed ran as over 0.0957 m, its period 2.7% long, and lost half its
-    // height in 10 periods). Within a cell of the surface, where the
-    // level set of a cut cell is its neighbours', the velocity is blended,
-    // u = A u + (1 - A) uSolid: with the fluid's velocity the water at rest
-    // against a steep beach through the surface was stirred to 0.038 m/s
-    // (0.015 m/s blending the faces that touch a cell not liquid, 0.0015
-    // m/s blending every partly open face). Faces inside a fixed solid keep
-    // the fluid's velocity extrapolated into them, so that the
-    // interpolation next to the solid sees free slip as at the mesh's own
-    // walls
+    // height in 10 periods). At a fixed solid within a cell of the
+    // surface, where the level set of a cut cell is its neighbours', the
+    // velocity is blended, u = A u + (1 - A) uSolid: with the fluid's
+    // velocity the water at rest against a steep beach through the surface
+    // was stirred to 0.038 m/s (0.015 m/s blending the faces that touch a
+    // cell not liquid, 0.0024 m/s blending every partly open face, 0.0033
+    // m/s as here). The faces a moving solid cuts keep the fluid's velocity
+    // at any depth: blended near the surface (as at fixed solids), the
+    // water around a light box rising in a tank (applications/test/bodies,
+    // momentum) took 4.2 to 6.4 times the momentum that continuity allows
+    // it, (rho V - M) times the box's velocity, against 1.07 times
+    // unblended. Faces inside a fixed solid keep the fluid's velocity
+    // extrapolated into them, so that the interpolation next to the solid
+    // sees free slip as at the mesh's own walls
     const bool anyLiquid = liquid.size();
     for (direction d = 0; d < 3; ++d)
     {
         scalarField& ud = u_[d];
         const scalarField& A = solids_.open(d);
+        const scalarField& A0 = solids_.openStatic(d);
         const scalarField& us = solids_.uSolid(d);
         const List<bool>& inside = solids_.fixedInterior(d);
         const bool anyInside = inside.size();
@@ -275,11 +281,17 @@ void Foam::faceVelocity::constrain(const List<bool>& liquid)
                 if (!(anyInside && inside[idx])) ud[idx] = us[idx];
                 continue;
             }
+            if (A0[idx] >= 1)
+            {
+                // Partly closed by a moving solid only
+                continue;
+            }
             const labelVector f(grid_.faceIJK(d, idx));
             const label hi = grid_.index(f);
             const bool submerged =
                 anyLiquid && f[d] > 0 && f[d] < n[d]
-             && submergedCell(liquid, hi) && submergedCell(liquid, hi - stride);
+             && submergedCell(liquid, hi)
+             && submergedCell(liquid, hi - stride);
             if (!submerged)
             {
                 ud[idx] = A[idx]*ud[idx] + (1 - A[idx])*us[idx];

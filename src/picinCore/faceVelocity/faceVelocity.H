@@ -159,9 +159,10 @@ public:
 
         //- Set closed faces (open == 0) to the solid velocity, except
         //  those inside a fixed solid (they keep the fluid's, extrapolated:
-        //  free slip); partly open faces between submerged cells (liquid,
-        //  every face neighbour liquid or solid) keep the fluid's velocity,
-        //  the others are blended: u = A u + (1 - A) uSolid
+        //  free slip). Partly open faces keep the fluid's velocity, except
+        //  those of fixed solids next to a cell that is not submerged
+        //  (liquid with every face neighbour liquid or solid): those are
+        //  blended, u = A u + (1 - A) uSolid
         void constrain(const List<bool>& liquid);
 
         //- Scale partly open faces by their open fraction (solids at rest:

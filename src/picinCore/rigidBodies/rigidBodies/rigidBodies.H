@@ -78,8 +78,10 @@ Description
 
     The fluid in and at the body: the faces the body closes carry its
     velocity (solidGeometry::resetVelocity) in the projection and in
-    faceVelocity::constrain(); the particles are kept out by the
-    solidGeometry, losing their velocity into the body relative to it.
+    faceVelocity::constrain(); the faces it cuts keep the water's velocity
+    (the projection's flux is A u + (1 - A) U_body); the particles are kept
+    out by the solidGeometry, losing their velocity into the body relative
+    to it (rigidBody::kick gives it to the body).
 
     A case without constant/bodies pays nothing: picinSolver creates this
     object only when the file exists.

@@ -3,7 +3,8 @@
 Each check prints PASS:/FAIL: <name> <details>; the exit code is non-zero
 when any failed. Reads postProcessing/<body>/0/body.dat: time (column 0), centre of
 mass x y z (1-3), angle (4, degrees), velocity x y z (5-7), fluid force x y z (8-10),
-external force x y z (11-13), angular velocity (14), fluid moment (15).
+external force x y z (11-13), angular velocity (14), fluid moment (15),
+external moment (16).
 """
 import argparse, math, os, re, sys
 import numpy as np
@@ -147,6 +148,20 @@ def friction(a):
               % (a.force, a.muW, slope, a.accel))
 
 
+def moment(a):
+    d = body(a.case, a.body)
+    t, omega, Mext = d[:, 0], d[:, 14], d[:, 16]
+    h = len(t)//2
+    slope = np.polyfit(t[h:], omega[h:], 1)[0]
+    expect = a.moment/a.inertia
+    err = abs(slope/expect - 1)
+    check(a.name + ".accel", err < 1e-4,
+          "angular acceleration %.8g rad/s2 under the moment %g N m, M/J = %.8g (%.2g relative, limit 1e-4)"
+          % (slope, a.moment, expect, err))
+    check(a.name + ".written", np.allclose(Mext, a.moment, rtol=1e-9),
+          "Mext in body.dat from %g to %g N m (the moment given: %g)" % (Mext.min(), Mext.max(), a.moment))
+
+
 def particleVelocities(path):
     """The velocities of an ASCII lagrangian/particles/U"""
     s = open(path).read()
@@ -224,6 +239,9 @@ def main():
     p = sub.add_parser("friction")
     for k in ("name", "case", "body"): p.add_argument(k)
     for k in ("force", "muW", "accel"): p.add_argument("--" + k, type=float, required=True)
+    p = sub.add_parser("moment")
+    for k in ("name", "case", "body"): p.add_argument(k)
+    for k in ("moment", "inertia"): p.add_argument("--" + k, type=float, required=True)
     p = sub.add_parser("momentum")
     for k in ("name", "case", "body", "end"): p.add_argument(k)
     for k in ("rho", "dx", "bedArea", "water", "tol"): p.add_argument("--" + k, type=float, required=True)
@@ -232,7 +250,7 @@ def main():
     p.add_argument("phrases", nargs="+")
     a = ap.parse_args()
     {"floating": floating, "heave": heave, "pitch": pitch, "sinking": sinking, "stable": stable,
-     "friction": friction, "momentum": momentum, "refused": refused}[a.cmd](a)
+     "friction": friction, "moment": moment, "momentum": momentum, "refused": refused}[a.cmd](a)
     sys.exit(1 if nFail else 0)
 
 

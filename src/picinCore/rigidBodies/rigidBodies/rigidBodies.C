@@ -522,21 +522,23 @@ void Foam::rigidBodies::project
     const List<bool>& liquid = surface.liquid();
     const scalar vol = grid.cellVolume();
 
-    // The bodies' velocities after gravity and the external forces, on
-    // the faces they close
-    // (no external moment yet: the pitch rate is kept)
+    // The bodies' velocities after gravity and the external forces and
+    // moments, on the faces they close
     const direction e = grid.emptyDir();
     List<vector> Vstar(bodies_.size());
+    List<scalar> omegaStar(bodies_.size());
     forAll(bodies_, bi)
     {
         rigidBody& b = bodies_[bi];
         const vector Fext(b.updateExternalForce(g, dt));
         Vstar[bi] = b.constrain(b.velocity() + dt*(g + Fext/b.mass()));
+        omegaStar[bi] =
+            b.angularVelocity() + dt*b.externalMoment()/b.momentOfInertia();
         solids.resetVelocity
         (
             b.shape(),
             Vstar[bi],
-            b.angularVelocity(),
+            omegaStar[bi],
             b.centre()
         );
         for (direction d = 0; d < 3; ++d)
@@ -643,7 +645,7 @@ void Foam::rigidBodies::project
         b.setFluidMoment(moment);
         b.setNewAngularVelocity
         (
-            b.angularVelocity() + dt*moment/b.momentOfInertia()
+            omegaStar[bi] + dt*moment/b.momentOfInertia()
         );
         solids.resetVelocity
         (

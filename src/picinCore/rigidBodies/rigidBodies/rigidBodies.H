@@ -105,7 +105,7 @@ Description
     with every write time in <time>/uniform/bodies, read back on restart;
     postProcessing/<body>/<startTime>/body.dat every step: time, centre of
     mass, angle, velocity, fluid (pressure) force, external force, angular
-    velocity, fluid moment.
+    velocity, fluid moment, external moment.
 
 SourceFiles
     rigidBodies.C

@@ -216,8 +216,10 @@ Foam::rigidBody::rigidBody
     omegaNew_(omega_),
     fluidMoment_(0),
     constantForce_(dict.getOrDefault<vector>("force", Zero)),
+    constantMoment_(dict.getOrDefault<scalar>("moment", 0)),
     fluidForce_(Zero),
-    externalForce_(Zero)
+    externalForce_(Zero),
+    externalMoment_(0)
 {
     if (grid.nDim() != 2)
     {
@@ -314,7 +316,8 @@ Foam::wordList Foam::rigidBody::keywords()
     return wordList
     ({
         "shape", "density", "mass", "centreOfMass", "momentOfInertia",
-        "velocity", "angle", "angularVelocity", "degreesOfFreedom", "force"
+        "velocity", "angle", "angularVelocity", "degreesOfFreedom", "force",
+        "moment"
     });
 }
 
@@ -354,10 +357,16 @@ const Foam::vector& Foam::rigidBody::updateExternalForce
 )
 {
     externalForce_ = constantForce_;
+    externalMoment_ = pitchFree_ ? constantMoment_ : 0;
     for (const rigidBodyForce* f : forces_)
     {
         const vector applied(mass_*g + fluidForce_ + externalForce_);
         externalForce_ += f->force(*this, applied, dt);
+        if (pitchFree_)
+        {
+            externalMoment_ +=
+                f->moment(*this, fluidMoment_ + externalMoment_, dt);
+        }
     }
     return externalForce_;
 }
@@ -480,11 +489,11 @@ void Foam::rigidBody::openFile(const objectRegistry& obr)
         os,
         "mass " + Foam::name(mass_) + " kg, volume " + Foam::name(volume_)
       + " m^3; angle: pitch (degrees), omega (rad/s), M: fluid moment"
-        " about the centre of mass"
+        " about the centre of mass, Mext: external moment"
     );
     file_->writeCommented(os, "Time");
     for (const char* c : {"x", "y", "z", "angle", "Ux", "Uy", "Uz",
-        "Fx", "Fy", "Fz", "FextX", "FextY", "FextZ", "omega", "M"})
+        "Fx", "Fy", "Fz", "FextX", "FextY", "FextZ", "omega", "M", "Mext"})
     {
         file_->writeTabbed(os, c);
     }
@@ -503,7 +512,8 @@ void Foam::rigidBody::writeLine(const scalar t)
     for (direction d = 0; d < 3; ++d) os << tab << V_[d];
     for (direction d = 0; d < 3; ++d) os << tab << fluidForce_[d];
     for (direction d = 0; d < 3; ++d) os << tab << externalForce_[d];
-    os  << tab << omega_ << tab << fluidMoment_ << endl;
+    os  << tab << omega_ << tab << fluidMoment_ << tab << externalMoment_
+        << endl;
 }
 
 

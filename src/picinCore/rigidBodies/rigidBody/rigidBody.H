@@ -48,6 +48,7 @@ Usage
         angularVelocity  | initial pitch rate (rad/s)           | no       | 0
         degreesOfFreedom | free motions: surge, heave, pitch    | no       | (surge heave)
         force            | constant external force (N)          | no       | (0 0 0)
+        moment           | constant external moment about the centre of mass, pitch (N m) | no | 0
     \endtable
 
 SourceFiles
@@ -122,14 +123,17 @@ private:
         //- Fluid moment about the centre of mass of the last projection
         scalar fluidMoment_;
 
-        //- Constant external force of the dictionary
+        //- Constant external force and moment of the dictionary
         vector constantForce_;
+        scalar constantMoment_;
 
         //- Fluid (pressure) force of the last projection
         vector fluidForce_;
 
-        //- External force of the current step (hooks and constant force)
+        //- External force and moment of the current step (hooks and
+        //  constant force and moment)
         vector externalForce_;
+        scalar externalMoment_;
 
         //- Forces plugged in by function objects
         DynamicList<rigidBodyForce*> forces_;
@@ -227,8 +231,9 @@ public:
         const vector& fluidForce() const { return fluidForce_; }
         void setFluidForce(const vector& F) { fluidForce_ = F; }
 
-        //- External force of the current step
+        //- External force and moment of the current step
         const vector& externalForce() const { return externalForce_; }
+        scalar externalMoment() const { return externalMoment_; }
 
         //- Zero the components of a vector along locked directions
         vector constrain(const vector& v) const;
@@ -241,7 +246,9 @@ public:
 
             //- The external force over a step of dt (constant force and
             //  hooks, given gravity g and the last fluid force); kept as
-            //  externalForce()
+            //  externalForce(). The external moment with it (constant
+            //  moment and hooks, zero unless pitch is free), kept as
+            //  externalMoment()
             const vector& updateExternalForce
             (
                 const vector& g,

@@ -11,12 +11,14 @@ Class
 
 Description
     The one hook through which something outside the solver (a friction
-    law, a mooring line, a prescribed load) puts an external force on a
-    rigid body: it registers with rigidBody::addForce() and leaves with
-    rigidBody::removeForce(). Each step, before the coupled projection,
-    the body asks every registered force for its value given the force
-    applied so far (weight, the body's constant force, the fluid force of
-    the last step and the forces registered before it).
+    law, a mooring line, a prescribed load) puts an external force and
+    moment on a rigid body: it registers with rigidBody::addForce() and
+    leaves with rigidBody::removeForce(). Each step, before the coupled
+    projection, the body asks every registered force for its value given
+    the force applied so far (weight, the body's constant force, the fluid
+    force of the last step and the forces registered before it), and for
+    its moment about the centre of mass (pitch, about the empty direction;
+    zero unless the hook defines it) given the moment applied so far.
 
 SourceFiles
     (interface only)
@@ -61,6 +63,21 @@ public:
             const vector& applied,
             const scalar dt
         ) const = 0;
+
+        //- The moment (N m) about the centre of mass, about the empty
+        //  direction (2D pitch, from the first section axis towards the
+        //  second), on body b over the step of length dt, given the moment
+        //  applied to it so far (the body's constant moment, the fluid
+        //  moment of the last step and the hooks' before it)
+        virtual scalar moment
+        (
+            const rigidBody& b,
+            const scalar applied,
+            const scalar dt
+        ) const
+        {
+            return 0;
+        }
 };
 
 

@@ -5,7 +5,9 @@ water at height level, on the uniform grid of a case's blockMeshDict: the
 water fraction of each cell from the exact mean surface height over its
 column (cells under a solid get water too: the seeding leaves it out).
 
-    setSurface.py CASE L HEIGHT NX NZ LEVEL A
+    standingWaveSurface.py CASE L HEIGHT NX NZ LEVEL A
+
+(validation/standingWave, applications/test/solids shallowWave)
 """
 import sys
 

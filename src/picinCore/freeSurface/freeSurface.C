@@ -493,12 +493,18 @@ Foam::scalar Foam::freeSurface::columnSum
             if (c0) { w *= i ? f[m0] : 1 - f[m0]; c[m0] += i; }
             if (c1) { w *= j ? f[m1] : 1 - f[m1]; c[m1] += j; }
             if (w <= 0) continue;
+            // The highest interior cell of the column (-1: none)
+            label top = -1;
+            for (c[up] = n[up] - 1; c[up] >= 0 && top < 0; --c[up])
+            {
+                if (interior_[grid_.index(c)]) top = c[up];
+            }
             scalar col = 0;
             for (c[up] = 0; c[up] < n[up]; ++c[up])
             {
                 const label idx = grid_.index(c);
                 if (grid_.cellLabel(idx) < 0) continue;
-                col += value(idx, zLo + (c[up] + 0.5)*hUp);
+                col += value(idx, zLo + (c[up] + 0.5)*hUp, c[up] < top);
             }
             sum += w*col;
         }
@@ -520,15 +526,20 @@ Foam::scalar Foam::freeSurface::columnDepth
     (
         p,
         up,
-        [&](const label idx, const scalar)
+        [&](const label idx, const scalar, const bool underInterior)
         {
             const scalar fr = cf ? (*cf)[idx] : 1;
             if (particleVolume)
             {
                 return fr*alpha_[idx]*hUp;
             }
+            // Under the column's highest interior cell a cell is water, as
+            // a wetted-length gauge sees it, whatever its particles say: a
+            // cell short of particles there (not interior, its clipped
+            // alpha below 1) made single-step dips of up to 0.6 of a cell
+            // in the gauges over the Ohyama bar's crest
             return
-                interior_[idx]
+                (interior_[idx] || underInterior)
               ? fr*hUp
               : fr*min(max(alpha_[idx], scalar(0)), scalar(1))*hUp;
         }
@@ -553,7 +564,7 @@ Foam::scalar Foam::freeSurface::columnSolid
     (
         p,
         up,
-        [&](const label idx, const scalar z)
+        [&](const label idx, const scalar z, const bool)
         {
             return z < below ? (1 - cf[idx])*hUp : scalar(0);
         }

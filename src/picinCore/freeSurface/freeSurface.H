@@ -155,7 +155,8 @@ class freeSurface
         void markLiquid();
 
         //- Sum over the cells of the vertical column through p (up along
-        //  -g) of value(structured cell index, height of its centre),
+        //  -g) of value(structured cell index, height of its centre,
+        //  whether an interior cell lies above it in the column),
         //  multilinear between the neighbouring columns
         template<class CellValue>
         scalar columnSum
@@ -256,8 +257,10 @@ public:
         //- Water depth in the column of cells through p: the integral of
         //  the water fraction (as written to alpha.water) along direction
         //  up, multilinear between the neighbouring columns, as a wetted
-        //  length gauge measures it. particleVolume: the particles' volume
-        //  in the column instead (alpha unclipped, interior cells too)
+        //  length gauge measures it: the cells under the column's highest
+        //  interior cell count as water. particleVolume: the particles'
+        //  volume in the column instead (alpha unclipped, interior cells
+        //  too)
         scalar columnDepth
         (
             const point& p,

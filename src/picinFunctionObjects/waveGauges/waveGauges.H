@@ -17,7 +17,9 @@ Description
     as a wetted-length gauge measures it: the depth of water in the vertical
     column of cells through the gauge (the integral of alpha.water along
     the direction opposite to gravity, interpolated between the
-    neighbouring columns), minus the still water depth there.
+    neighbouring columns; the cells under the column's highest interior
+    liquid cell count as water, so that a cell short of particles deep in
+    the water makes no dip), minus the still water depth there.
 
     The still water depth is that of the start time, unless
     stillWaterLevel (the height of the still surface, along -g) is given:

@@ -96,6 +96,13 @@ def pitch(a):
           % (math.degrees(last), math.degrees(abs(th[0]))))
 
 
+def massVolume(case, name):
+    """The body's mass (kg) and volume (m^3) from the header of its body.dat"""
+    head = open(os.path.join(case, "postProcessing", name, "0", "body.dat")).read()
+    m = re.search(r"mass ([0-9.eE+-]+) kg, volume ([0-9.eE+-]+) m", head)
+    return float(m.group(1)), float(m.group(2))
+
+
 def sinking(a):
     d = body(a.case, a.body)
     t, y, v = d[:, 0], d[:, 2], d[:, 6]
@@ -110,9 +117,8 @@ def sinking(a):
     # square's added mass C_a ~ 1.2): the mean acceleration there, a
     # straight line through v(t), against g (rho_s - rho)/rho_s
     accel = abs(np.polyfit(tw[n:], vw[n:], 1)[0]) if n > 10 else float("inf")
-    head = open(os.path.join(a.case, "postProcessing", a.body, "0", "body.dat")).read()
-    m = re.search(r"mass ([0-9.eE+-]+) kg, volume ([0-9.eE+-]+) m", head)
-    rhoS = float(m.group(1))/float(m.group(2))
+    M, Vb = massVolume(a.case, a.body)
+    rhoS = M/Vb
     gNet = 9.81*(rhoS - a.rho)/rhoS
     check(a.name + ".steady", accel < 0.02*gNet,
           "mean velocity %.4f m/s and %.4f m/s over the two halves of the descent between y = %g and %g m;"
@@ -183,9 +189,7 @@ def momentum(a):
     the body's weight less its buoyancy that the coupling has to pass between
     body and water"""
     d = body(a.case, a.body)
-    head = open(os.path.join(a.case, "postProcessing", a.body, "0", "body.dat")).read()
-    M = float(re.search(r"mass ([0-9.eE+-]+) kg, volume ([0-9.eE+-]+) m", head).group(1))
-    Vb = float(re.search(r"mass ([0-9.eE+-]+) kg, volume ([0-9.eE+-]+) m", head).group(2))
+    M, Vb = massVolume(a.case, a.body)
     f = np.loadtxt(os.path.join(a.case, "postProcessing/bed/0/surfaceFieldValue.dat"), comments="#")
     g = 9.81
     Fbed = f[:, 1] + a.rho*g*a.dx/2*a.bedArea

@@ -218,21 +218,18 @@ bool Foam::faceVelocity::submergedCell
     const scalarField& cf = solids_.cellFraction();
     const labelVector n(grid_.n());
     const labelVector ijk(grid_.ijk(c));
-    label stride = 1;
     for (direction d = 0; d < 3; ++d)
     {
-        if (grid_.solved(d))
+        if (!grid_.solved(d)) continue;
+        const label s = grid_.cellStride(d);
+        if (ijk[d] > 0 && !liquid[c - s] && cf[c - s] > 0)
         {
-            if (ijk[d] > 0 && !liquid[c - stride] && cf[c - stride] > 0)
-            {
-                return false;
-            }
-            if (ijk[d] < n[d] - 1 && !liquid[c + stride] && cf[c + stride] > 0)
-            {
-                return false;
-            }
+            return false;
         }
-        stride *= n[d];
+        if (ijk[d] < n[d] - 1 && !liquid[c + s] && cf[c + s] > 0)
+        {
+            return false;
+        }
     }
     return true;
 }
@@ -269,7 +266,7 @@ void Foam::faceVelocity::constrain(const List<bool>& liquid)
         const List<bool>& inside = solids_.fixedInterior(d);
         const bool anyInside = inside.size();
         const labelVector n(grid_.n());
-        const label stride = (d == 0 ? 1 : (d == 1 ? n.x() : n.x()*n.y()));
+        const label stride = grid_.cellStride(d);
         forAll(ud, idx)
         {
             if (A[idx] >= 1)

@@ -309,7 +309,8 @@ void Foam::freeSurface::extendLevelSet(const faceVelocity* U)
     // water at 3-26 mm/s, against 2 mm/s.)
     const scalarField& cf = *cellFraction_;
     const labelVector n(grid_.n());
-    const label stride[3] = {1, n.x(), n.x()*n.y()};
+    const label stride[3] =
+        {grid_.cellStride(0), grid_.cellStride(1), grid_.cellStride(2)};
     const scalar h = cmptMin(grid_.spacing());
 
     // Set after the pass, so that no cell reads a neighbour set in it
@@ -372,7 +373,8 @@ void Foam::freeSurface::markLiquid()
     const scalarField& cf = *cellFraction_;
     const labelList& cells = grid_.cellLabels();
     const labelVector n(grid_.n());
-    const label stride[3] = {1, n.x(), n.x()*n.y()};
+    const label stride[3] =
+        {grid_.cellStride(0), grid_.cellStride(1), grid_.cellStride(2)};
 
     nLiquid_ = 0;
     forAll(alpha_, c)
@@ -462,7 +464,8 @@ Foam::scalar Foam::freeSurface::columnSum
 (
     const point& p,
     const direction up,
-    const CellValue& value
+    const CellValue& value,
+    const bool findTop
 ) const
 {
     const labelVector n(grid_.n());
@@ -493,11 +496,15 @@ Foam::scalar Foam::freeSurface::columnSum
             if (c0) { w *= i ? f[m0] : 1 - f[m0]; c[m0] += i; }
             if (c1) { w *= j ? f[m1] : 1 - f[m1]; c[m1] += j; }
             if (w <= 0) continue;
-            // The highest interior cell of the column (-1: none)
+            // The highest interior cell of the column (-1: none, or not
+            // asked for)
             label top = -1;
-            for (c[up] = n[up] - 1; c[up] >= 0 && top < 0; --c[up])
+            if (findTop)
             {
-                if (interior_[grid_.index(c)]) top = c[up];
+                for (c[up] = n[up] - 1; c[up] >= 0 && top < 0; --c[up])
+                {
+                    if (interior_[grid_.index(c)]) top = c[up];
+                }
             }
             scalar col = 0;
             for (c[up] = 0; c[up] < n[up]; ++c[up])
@@ -542,7 +549,8 @@ Foam::scalar Foam::freeSurface::columnDepth
                 (interior_[idx] || underInterior)
               ? fr*hUp
               : fr*min(max(alpha_[idx], scalar(0)), scalar(1))*hUp;
-        }
+        },
+        !particleVolume
     );
 }
 
@@ -567,7 +575,8 @@ Foam::scalar Foam::freeSurface::columnSolid
         [&](const label idx, const scalar z, const bool)
         {
             return z < below ? (1 - cf[idx])*hUp : scalar(0);
-        }
+        },
+        false
     );
 }
 

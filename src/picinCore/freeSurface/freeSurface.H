@@ -156,14 +156,15 @@ class freeSurface
 
         //- Sum over the cells of the vertical column through p (up along
         //  -g) of value(structured cell index, height of its centre,
-        //  whether an interior cell lies above it in the column),
-        //  multilinear between the neighbouring columns
+        //  whether an interior cell lies above it in the column; false
+        //  unless findTop), multilinear between the neighbouring columns
         template<class CellValue>
         scalar columnSum
         (
             const point& p,
             const direction up,
-            const CellValue& value
+            const CellValue& value,
+            const bool findTop
         ) const;
 
         //- Mark the cells of the 3^nDim block around ijk (in the box)

@@ -322,7 +322,6 @@ void Foam::pressureProjection::correctFaces
 
     // u -= factor grad(psi) on open faces next to liquid, ghost fluid at
     // the surface
-    const labelVector n(grid_.n());
     for (direction d = 0; d < 3; ++d)
     {
         if (!grid_.solved(d)) continue;
@@ -330,7 +329,7 @@ void Foam::pressureProjection::correctFaces
         List<bool>& valid = U.valid(d);
         const scalarField& A = U.open(d);
         const labelVector nf(grid_.nFaces(d));
-        const label cs = (d == 0 ? 1 : (d == 1 ? n.x() : n.x()*n.y()));
+        const label cs = grid_.cellStride(d);
 
         forAll(u, idx)
         {

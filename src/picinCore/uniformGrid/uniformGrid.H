@@ -212,6 +212,12 @@ public:
                 return index(ijk.x(), ijk.y(), ijk.z());
             }
 
+            //- Step of the structured cell index along direction d
+            label cellStride(const direction d) const
+            {
+                return d == 0 ? 1 : (d == 1 ? n_.x() : n_.x()*n_.y());
+            }
+
             //- (i,j,k) of a structured cell index
             labelVector ijk(const label idx) const
             {

@@ -128,6 +128,14 @@ void Foam::rigidBody::readDegreesOfFreedom
                 << exit(FatalIOError);
         }
     }
+    if (!pitchFree_ && dict.found("moment"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "body " << name_ << ": moment is given but pitch is not in"
+            << " degreesOfFreedom " << dofs << ": the moment would turn"
+            << " nothing. Add pitch to degreesOfFreedom or remove moment"
+            << exit(FatalIOError);
+    }
 }
 
 

@@ -48,7 +48,7 @@ Usage
         angularVelocity  | initial pitch rate (rad/s)           | no       | 0
         degreesOfFreedom | free motions: surge, heave, pitch    | no       | (surge heave)
         force            | constant external force (N)          | no       | (0 0 0)
-        moment           | constant external moment about the centre of mass, pitch (N m) | no | 0
+        moment           | constant external moment about the centre of mass, pitch (N m; needs pitch free) | no | 0
     \endtable
 
 SourceFiles

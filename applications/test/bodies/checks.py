@@ -154,6 +154,47 @@ def friction(a):
               % (a.force, a.muW, slope, a.accel))
 
 
+def frictionTable(case, name):
+    """postProcessing/<name>/0/friction.dat: time, velocity, applied, friction"""
+    p = os.path.join(case, "postProcessing", name, "0", "friction.dat")
+    return np.array([list(map(float, l.split())) for l in open(p) if l.strip() and not l.startswith("#")])
+
+
+def held(a):
+    """Static friction in a flow: while at rest the friction is minus the step's applied force up to
+    mu W; the block does not move before the applied force first passes mu W"""
+    d = body(a.case, a.body)
+    f = frictionTable(a.case, "friction")
+    n = min(len(d), len(f))
+    d, f = d[:n], f[:n]
+    x, u = d[:, 1] - d[0, 1], d[:, 5]
+    v, Fa, Ff = f[:, 1], f[:, 2], f[:, 3]
+    rest = abs(v) <= a.threshold
+    # At rest the friction stops the body within the step: -(applied + M v/dt), up to mu W
+    dt = np.diff(np.concatenate(([0.0], d[:, 0])))
+    need = Fa + a.mass*v/dt
+    over = np.nonzero(abs(Fa) > a.muW*(1 + 1e-9))[0]
+    first = over[0] if len(over) else n
+    # friction.dat has 8 digits (writePrecision 8) of forces up to about 2 mu W: 1e-7 of mu W
+    within = rest & (abs(need) <= a.muW)
+    err = abs(Ff[within] + need[within]).max()/a.muW if within.any() else 0.0
+    check(a.name + ".static", within.any() and err < 1e-7,
+          "at rest within mu W = %g N (%d steps): friction + applied force + M v/dt %.3g mu W (limit 1e-7)"
+          % (a.muW, within.sum(), err))
+    moved = max(abs(x[:first]).max(), abs(u[:first]).max()) if first > 0 else 0.0
+    check(a.name + ".stays", moved < 1e-12,
+          "before the applied force passes mu W (step %d of %d, largest |applied| %.4g N): displacement or"
+          " velocity %.3g (limit 1e-12)" % (first, n, abs(Fa).max(), moved))
+    if a.slides:
+        check(a.name + ".slides", first < n and abs(x[-1]) > 1e-3,
+              "the applied force passes mu W at t = %.4g s; final displacement %.4g m (moves: > 1 mm)"
+              % (d[min(first, n - 1), 0], x[-1]))
+    else:
+        check(a.name + ".pushed", first == n and abs(Fa).max() > 0.3*a.muW,
+              "the water's largest push %.4g N, between 0.3 mu W and mu W = %g N (it loads the hold)"
+              % (abs(Fa).max(), a.muW))
+
+
 def moment(a):
     d = body(a.case, a.body)
     t, omega, Mext = d[:, 0], d[:, 14], d[:, 16]
@@ -243,6 +284,10 @@ def main():
     p = sub.add_parser("friction")
     for k in ("name", "case", "body"): p.add_argument(k)
     for k in ("force", "muW", "accel"): p.add_argument("--" + k, type=float, required=True)
+    p = sub.add_parser("held")
+    for k in ("name", "case", "body"): p.add_argument(k)
+    for k in ("muW", "threshold", "mass"): p.add_argument("--" + k, type=float, required=True)
+    p.add_argument("--slides", action="store_true")
     p = sub.add_parser("moment")
     for k in ("name", "case", "body"): p.add_argument(k)
     for k in ("moment", "inertia"): p.add_argument("--" + k, type=float, required=True)
@@ -254,7 +299,7 @@ def main():
     p.add_argument("phrases", nargs="+")
     a = ap.parse_args()
     {"floating": floating, "heave": heave, "pitch": pitch, "sinking": sinking, "stable": stable,
-     "friction": friction, "moment": moment, "momentum": momentum, "refused": refused}[a.cmd](a)
+     "friction": friction, "held": held, "moment": moment, "momentum": momentum, "refused": refused}[a.cmd](a)
     sys.exit(1 if nFail else 0)
 
 

@@ -186,6 +186,14 @@ Foam::vector Foam::functionObjects::caissonFriction::force
 {
     const scalar v = b.velocity() & direction_;
     const scalar Fa = applied & direction_;
+    velocity_ = v;
+    applied_ = Fa;
+    if (mag(v) <= vThreshold_)
+    {
+        // Static friction: the hold of the projection (holdingLimit)
+        friction_ = 0;
+        return Zero;
+    }
     scalar f = friction(v, Fa, mu_*weight_, vThreshold_);
 
     // At most it stops a moving body within the step
@@ -195,10 +203,20 @@ Foam::vector Foam::functionObjects::caissonFriction::force
         if ((v + dt*(Fa + f)/b.mass())*v < 0) f = stop;
     }
 
-    velocity_ = v;
-    applied_ = Fa;
     friction_ = f;
     return f*direction_;
+}
+
+
+Foam::scalar Foam::functionObjects::caissonFriction::holdingLimit
+(
+    const rigidBody& b,
+    vector& n
+) const
+{
+    if (mag(b.velocity() & direction_) > vThreshold_) return -1;
+    n = direction_;
+    return mu_*weight_;
 }
 
 
@@ -210,6 +228,17 @@ bool Foam::functionObjects::caissonFriction::execute()
 
 bool Foam::functionObjects::caissonFriction::write()
 {
+    if (mag(velocity_) <= vThreshold_)
+    {
+        // Held: the step's applied force and the holding force
+        const rigidBody& b = *body_;
+        friction_ = b.holdingForce() & direction_;
+        applied_ =
+        (
+            b.mass()*picin_.g() + b.fluidForce() + b.externalForce()
+          - b.holdingForce() + b.kickForce()
+        ) & direction_;
+    }
     if (Pstream::master())
     {
         file()

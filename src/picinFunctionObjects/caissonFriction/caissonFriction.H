@@ -24,23 +24,26 @@ Description
         min(f_dynamic, f_SD)                  v_t < |v| <= 2 v_t
         f_dynamic                                   |v| >  2 v_t
         f_SD = f_static + (|v|/v_t - 1)(f_dynamic - f_static)   (eq. 11)
-    and it opposes the motion, or, for |v| <= v_t, the applied force (the
-    impending motion). It acts through the body's one hook for external
-    forces (rigidBodyForce) and never reverses the motion within a step:
-    at most it stops the body.
+    and it opposes the motion. It acts through the body's one hook for
+    external forces (rigidBodyForce) and never reverses the motion within a
+    step: at most it stops the body.
+
+    Static friction (|v| <= v_t) holds the body (rigidBodyForce::
+    holdingLimit, limit f_dynamic): the coupled projection finds the force
+    that keeps the body at rest with the step's own fluid force, so
+    f_static is the force applied in the step, and a body held in a
+    changing flow does not move. Above v_t the law uses the force applied
+    in the last step (the fluid force of the last projection).
 
     W: the seed paper (following Rogers et al. 2010) takes the caisson's
     average buoyant weight. The entry weight gives it (N, for the body's
     mesh-thick slab); without it W is the weight in air, M |g|, right for a
     body out of the water (the block-on-a-bed test).
 
-    The fluid force in f_static is that of the last step: the friction of
-    a step is known before its coupled projection, so a body held by
-    static friction in a changing flow creeps by dt (F_now - F_last)/M per
-    step.
-
     Writes postProcessing/<name>/<startTime>/friction.dat: time, velocity
-    along the direction, applied force, friction force.
+    along the direction at the step's start, applied force (held: that of
+    the step, with the push of the particles the body moved out of its
+    way), friction force.
 
 Usage
     \table
@@ -184,6 +187,10 @@ public:
                 const vector& applied,
                 const scalar dt
             ) const;
+
+            //- f_dynamic along the direction when |v| <= v_t (static
+            //  friction holds the body), else none
+            virtual scalar holdingLimit(const rigidBody& b, vector& n) const;
 };
 
 

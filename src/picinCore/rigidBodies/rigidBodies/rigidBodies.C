@@ -491,7 +491,8 @@ void Foam::rigidBodies::endStep(picinSolver&)
         b.kick
         (
             -P/b.mass(),
-            e >= 0 && b.momentOfInertia() > 0 ? -M[e]/b.momentOfInertia() : 0
+            e >= 0 && b.momentOfInertia() > 0 ? -M[e]/b.momentOfInertia() : 0,
+            runTime.deltaTValue()
         );
 
         const vector X0(b.displacement());
@@ -503,6 +504,67 @@ void Foam::rigidBodies::endStep(picinSolver&)
             << " velocity " << b.velocity() << " fluid force "
             << b.fluidForce() << endl;
     }
+}
+
+
+void Foam::rigidBodies::hold
+(
+    const label bi,
+    const scalarSquareMatrix& LU,
+    const labelList& pivot,
+    vector& Vstar,
+    volScalarField& p,
+    const scalar rho,
+    const scalar dt
+)
+{
+    rigidBody& b = bodies_[bi];
+    const vector& n = b.holdDirection();
+    const uniformGrid& grid = picin_.grid();
+    const scalar vol = grid.cellVolume();
+    const label e = grid.emptyDir();
+
+    // r: the hold's direction over the free directions; Vn: the body's
+    // velocity along it without the hold
+    List<scalar> r(dofs_.size(), Zero);
+    scalar Vn = 0;
+    forAll(dofs_, k)
+    {
+        const label j = dofs_[k];
+        if (j/3 != bi || label(j % 3) == e) continue;
+        const direction d = j % 3;
+        r[k] = n[d];
+        Vn += n[d]*
+        (
+            Vstar[d]
+          + dt*(vol*dotJ(j, p.primitiveField()) + Fc_[j])/b.mass()
+        );
+    }
+
+    // A force R r moves the free directions by dt/(rho Vol) S^-1 r R (S
+    // the Woodbury matrix: the mass with the added mass, over rho Vol) and
+    // the pressure by -(R/Vol) Y S^-1 r. The R that stops the body along
+    // n, capped at the limit
+    List<scalar> Sr(r);
+    LUBacksubstitute(LU, pivot, Sr);
+    scalar rSr = 0;
+    forAll(r, k) rSr += r[k]*Sr[k];
+    if (rSr <= 0)
+    {
+        // No free direction along the hold: the constraints hold the body
+        b.setHoldingForce(Zero);
+        return;
+    }
+    const scalar limit = b.holdLimit();
+    const scalar R = max(-limit, min(limit, -Vn*rho*vol/(dt*rSr)));
+
+    scalarField& pi = p.primitiveFieldRef();
+    forAll(dofs_, k)
+    {
+        if (Sr[k] != 0) pi -= (R/vol*Sr[k])*Y_[k].primitiveField();
+    }
+    Vstar += b.constrain(dt*R/b.mass()*n);
+    b.setHoldingForce(R*n);
 }
 
 
@@ -600,9 +662,10 @@ void Foam::rigidBodies::project
     }
 
     // Woodbury: (M/(rho Vol) + J^T Y) w = J^T p0, p = p0 - Y w
+    scalarSquareMatrix S(nDof, Zero);
+    labelList pivot(nDof);
     if (nDof)
     {
-        scalarSquareMatrix S(nDof, Zero);
         List<scalar> w(nDof);
         forAll(dofs_, k)
         {
@@ -614,14 +677,24 @@ void Foam::rigidBodies::project
             }
             w[k] = dotJ(j, p.primitiveField());
         }
-        LUsolve(S, w);
+        LUDecompose(S, pivot);
+        LUBacksubstitute(S, pivot, w);
         scalarField& pi = p.primitiveFieldRef();
         forAll(dofs_, l)
         {
             pi -= w[l]*Y_[l].primitiveField();
         }
-        p.correctBoundaryConditions();
     }
+
+    // The holds (static friction) with the step's own pressure
+    forAll(bodies_, bi)
+    {
+        if (bodies_[bi].holding())
+        {
+            hold(bi, S, pivot, Vstar[bi], p, rho, dt);
+        }
+    }
+    p.correctBoundaryConditions();
 
     // The fluid force and the new velocities
     forAll(bodies_, bi)

@@ -43,6 +43,16 @@ Description
     Y w. A step costs k + 1 pressure solves (3 with surge and heave free).
     The Y_k keep their last values as the initial guess of the next step.
 
+    A hook holding a body at rest (rigidBodyForce::holdingLimit: static
+    friction) adds an unknown force R along its direction n. R enters as
+    Fc does, so it needs no further pressure solve: it moves the free
+    directions by dt/(rho Vol) S^-1 r R (S the k x k Woodbury matrix, r the
+    components of n over the body's free directions) and the pressure by
+    -(R/Vol) Y S^-1 r. R is the force that makes the body's velocity along
+    n zero, capped at the hold's limit; within the limit the body stays at
+    rest whatever the step's fluid force (bodies held at once are taken
+    one after the other).
+
     J_k of cell i: the closed fraction (1 - A_f) of each face of direction k
     that the body closes, times 1/h_k, positive on the cell below the face
     (the body above), negative on the cell above. The pressure acts at the
@@ -119,6 +129,7 @@ SourceFiles
 #include "picinModel.H"
 #include "PtrList.H"
 #include "volFields.H"
+#include "scalarMatrices.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -187,6 +198,22 @@ class rigidBodies
             const label bi,
             const vector& X0,
             const scalar angle0
+        );
+
+        //- The hold of body bi (a hook's static friction): the force
+        //  along the hold's direction that stops the body, capped at the
+        //  hold's limit, found with the step's pressure p (the Woodbury
+        //  matrix's LU decomposition and pivots given); it corrects p and
+        //  Vstar, the body's velocity before the fluid force
+        void hold
+        (
+            const label bi,
+            const scalarSquareMatrix& LU,
+            const labelList& pivot,
+            vector& Vstar,
+            volScalarField& p,
+            const scalar rho,
+            const scalar dt
         );
 
         //- sum_i J_j,i f_i over J of index j (f per mesh cell)

@@ -227,7 +227,11 @@ Foam::rigidBody::rigidBody
     constantMoment_(dict.getOrDefault<scalar>("moment", 0)),
     fluidForce_(Zero),
     externalForce_(Zero),
-    externalMoment_(0)
+    externalMoment_(0),
+    holdDir_(Zero),
+    holdLimit_(-1),
+    holdForce_(Zero),
+    kickForce_(Zero)
 {
     if (grid.nDim() != 2)
     {
@@ -366,8 +370,26 @@ const Foam::vector& Foam::rigidBody::updateExternalForce
 {
     externalForce_ = constantForce_;
     externalMoment_ = pitchFree_ ? constantMoment_ : 0;
+    holdLimit_ = -1;
+    holdForce_ = Zero;
     for (const rigidBodyForce* f : forces_)
     {
+        vector n(Zero);
+        const scalar limit = f->holdingLimit(*this, n);
+        if (limit >= 0)
+        {
+            if (holding() || mag(n) < SMALL)
+            {
+                FatalErrorInFunction
+                    << "body " << name_ << ": " << f->forceName()
+                    << (holding() ? " holds it as another hook does"
+                        : " holds it along a direction of no length")
+                    << nl << "    One hook at most may hold a body"
+                    << " (rigidBodyForce::holdingLimit)" << exit(FatalError);
+            }
+            holdLimit_ = limit;
+            holdDir_ = n/mag(n);
+        }
         const vector applied(mass_*g + fluidForce_ + externalForce_);
         externalForce_ += f->force(*this, applied, dt);
         if (pitchFree_)
@@ -380,9 +402,34 @@ const Foam::vector& Foam::rigidBody::updateExternalForce
 }
 
 
-void Foam::rigidBody::kick(const vector& dV, const scalar dOmega)
+void Foam::rigidBody::setHoldingForce(const vector& F)
 {
-    Vnew_ += constrain(dV);
+    externalForce_ += F - holdForce_;
+    holdForce_ = F;
+}
+
+
+void Foam::rigidBody::kick
+(
+    const vector& dV,
+    const scalar dOmega,
+    const scalar dt
+)
+{
+    vector dv(constrain(dV));
+    kickForce_ = dt > 0 ? mass_*dv/dt : vector(Zero);
+    const scalar R = holdForce_ & holdDir_;
+    if (holding() && mag(R) < holdLimit_ && dt > 0)
+    {
+        // The body is held at rest (the projection's holding force R is
+        // within the limit): the hold absorbs the kick along its
+        // direction as far as the limit allows, R becoming R - M dv_n/dt
+        const scalar Rnew =
+            max(-holdLimit_, min(holdLimit_, R - mass_*(dv & holdDir_)/dt));
+        dv -= (R - Rnew)*dt/mass_*holdDir_;
+        setHoldingForce(Rnew*holdDir_);
+    }
+    Vnew_ += dv;
     if (pitchFree_)
     {
         omegaNew_ += dOmega;
@@ -393,6 +440,11 @@ void Foam::rigidBody::kick(const vector& dV, const scalar dOmega)
 void Foam::rigidBody::advance(const scalar dt, const uniformGrid& grid)
 {
     V_ = constrain(Vnew_);
+    if (holding() && mag(holdForce_ & holdDir_) < holdLimit_)
+    {
+        // Held at rest: the hold zeroes the velocity along it to round-off
+        V_ -= (V_ & holdDir_)*holdDir_;
+    }
     X_ += dt*V_;
     omega_ = pitchFree_ ? omegaNew_ : 0;
     angle_ += dt*omega_;

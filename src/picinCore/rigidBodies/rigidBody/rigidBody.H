@@ -135,6 +135,16 @@ private:
         vector externalForce_;
         scalar externalMoment_;
 
+        //- The hold of the current step (rigidBodyForce::holdingLimit):
+        //  its unit direction, its limit (N; negative: no hold) and the
+        //  holding force found (in externalForce_ too)
+        vector holdDir_;
+        scalar holdLimit_;
+        vector holdForce_;
+
+        //- The force of the last kick (the particles' push, M dV/dt)
+        vector kickForce_;
+
         //- Forces plugged in by function objects
         DynamicList<rigidBodyForce*> forces_;
 
@@ -235,6 +245,20 @@ public:
         const vector& externalForce() const { return externalForce_; }
         scalar externalMoment() const { return externalMoment_; }
 
+        //- Is a hook holding the body at rest this step? Its direction,
+        //  its limit, and the holding force found by the projection
+        bool holding() const { return holdLimit_ >= 0; }
+        const vector& holdDirection() const { return holdDir_; }
+        scalar holdLimit() const { return holdLimit_; }
+        const vector& holdingForce() const { return holdForce_; }
+
+        //- The force of the step's kick (the particles pushed out), free
+        //  directions, before the hold takes its part
+        const vector& kickForce() const { return kickForce_; }
+
+        //- Set the holding force (added to the external force)
+        void setHoldingForce(const vector& F);
+
         //- Zero the components of a vector along locked directions
         vector constrain(const vector& v) const;
 
@@ -248,7 +272,8 @@ public:
             //  hooks, given gravity g and the last fluid force); kept as
             //  externalForce(). The external moment with it (constant
             //  moment and hooks, zero unless pitch is free), kept as
-            //  externalMoment()
+            //  externalMoment(). The hooks' hold of the step with them
+            //  (one hook at most may hold a body: FatalError otherwise)
             const vector& updateExternalForce
             (
                 const vector& g,
@@ -262,10 +287,14 @@ public:
             void place();
 
             //- Add dV (free directions) and dOmega (when pitch is free) to
-            //  the velocity of the step being taken
-            void kick(const vector& dV, const scalar dOmega);
+            //  the velocity of the step being taken (of length dt). A body
+            //  held at rest (holding force within the limit) gives the
+            //  part of dV along the hold to the holding force, as far as
+            //  the limit allows
+            void kick(const vector& dV, const scalar dOmega, const scalar dt);
 
-            //- End of the step: V takes the new velocity, X moves over dt,
+            //- End of the step: V takes the new velocity (none along a
+            //  hold within its limit), X moves over dt,
             //  stopped at the grid's walls along free directions (the body
             //  stops there, its velocity into the wall removed)
             void advance(const scalar dt, const uniformGrid& grid);

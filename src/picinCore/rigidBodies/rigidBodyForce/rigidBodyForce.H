@@ -20,6 +20,14 @@ Description
     its moment about the centre of mass (pitch, about the empty direction;
     zero unless the hook defines it) given the moment applied so far.
 
+    A hook may also hold the body at rest along a direction up to a force
+    limit (static friction, a brake): holdingLimit(). The holding force is
+    then not known before the projection; rigidBodies::project finds it
+    with the step's own fluid force, as the force that keeps the body's
+    velocity along the direction at zero, capped at the limit (at the
+    limit the body moves, the hook giving the limit against the motion).
+    A hook that holds returns no force of its own for that step.
+
 SourceFiles
     (interface only)
 
@@ -77,6 +85,15 @@ public:
         ) const
         {
             return 0;
+        }
+
+        //- The largest force (N) this hook applies along the unit
+        //  direction n (set by the call) to hold body b at rest over the
+        //  step, or a negative value when it does not hold it this step
+        //  (the default). Asked before force() in every step
+        virtual scalar holdingLimit(const rigidBody& b, vector& n) const
+        {
+            return -1;
         }
 };
 

@@ -128,7 +128,7 @@ void Foam::rigidBodies::read(const IOobject& io)
 
     // The free directions of the coupled solve
     DynamicList<label> dofs;
-    const direction e = grid.emptyDir();
+    const label e = grid.emptyDir();
     forAll(bodies_, bi)
     {
         for (direction d = 0; d < 3; ++d)
@@ -438,12 +438,16 @@ void Foam::rigidBodies::limitDeltaT(const picinSolver& solver, scalar& dt) const
         // The fastest point: translation and the rotation at the corner
         // of the bounds farthest from the centre of mass
         const rigidBody& b = bodies_[bi];
-        const boundBox bb(b.shape().bounds());
-        vector rHi(bb.max() - b.centre()), rLo(bb.min() - b.centre());
-        rHi[solver.grid().emptyDir()] = 0;
-        rLo[solver.grid().emptyDir()] = 0;
-        const scalar R = max(mag(rHi), mag(rLo));
-        const scalar u = mag(b.velocity()) + mag(b.angularVelocity())*R;
+        scalar u = mag(b.velocity());
+        if (b.pitchFree())
+        {
+            const boundBox bb(b.shape().bounds());
+            const label e = solver.grid().emptyDir();
+            vector rHi(bb.max() - b.centre()), rLo(bb.min() - b.centre());
+            rHi[e] = 0;
+            rLo[e] = 0;
+            u += mag(b.angularVelocity())*max(mag(rHi), mag(rLo));
+        }
         if (u > SMALL) dt = min(dt, maxBodyTravel*h/u);
     }
 }
@@ -586,7 +590,7 @@ void Foam::rigidBodies::project
 
     // The bodies' velocities after gravity and the external forces and
     // moments, on the faces they close
-    const direction e = grid.emptyDir();
+    const label e = grid.emptyDir();
     List<vector> Vstar(bodies_.size());
     List<scalar> omegaStar(bodies_.size());
     forAll(bodies_, bi)
@@ -594,8 +598,9 @@ void Foam::rigidBodies::project
         rigidBody& b = bodies_[bi];
         const vector Fext(b.updateExternalForce(g, dt));
         Vstar[bi] = b.constrain(b.velocity() + dt*(g + Fext/b.mass()));
-        omegaStar[bi] =
-            b.angularVelocity() + dt*b.externalMoment()/b.momentOfInertia();
+        omegaStar[bi] = b.pitchFree()
+          ? b.angularVelocity() + dt*b.externalMoment()/b.momentOfInertia()
+          : 0;
         solids.resetVelocity
         (
             b.shape(),
@@ -714,12 +719,12 @@ void Foam::rigidBodies::project
         if (b.pitchFree())
         {
             moment = vol*dotJ(3*bi + e, p.primitiveField()) + Fc_[3*bi + e];
+            b.setNewAngularVelocity
+            (
+                omegaStar[bi] + dt*moment/b.momentOfInertia()
+            );
         }
         b.setFluidMoment(moment);
-        b.setNewAngularVelocity
-        (
-            omegaStar[bi] + dt*moment/b.momentOfInertia()
-        );
         solids.resetVelocity
         (
             b.shape(),

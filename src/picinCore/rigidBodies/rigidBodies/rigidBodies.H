@@ -76,8 +76,9 @@ Description
     bisection to contactBisections halvings of the step's motion), so a
     body on a flat solid bed stops falling and still slides.
 
-    Rigid-body algebra: 2D, three free directions at most per body (surge,
-    heave, pitch about the centre of mass), with OpenFOAM's vector and
+    Rigid-body algebra: three free directions at most per body, 2D surge,
+    heave and pitch about the centre of mass, 3D surge, sway and heave (3D
+    bodies do not turn: see rigidBody.H), with OpenFOAM's vector and
     scalarSquareMatrix (no Eigen needed for a diagonal mass matrix at the
     centre of mass: translation and rotation do not couple there). For
     pitch J carries the rotation's velocity at each closed face's centre,

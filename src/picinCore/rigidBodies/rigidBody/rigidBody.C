@@ -18,6 +18,10 @@ License
 // from the lattice comes out within 1e-6 of its size
 const Foam::label Foam::rigidBody::massLattice = 256;
 
+// 64^3 boxes: the volume of a box body is exact, its centroid off by the
+// cut boxes' share (below 1e-4 of the size for the 64 boxes along it)
+const Foam::label Foam::rigidBody::massLattice3D = 64;
+
 namespace Foam
 {
 
@@ -30,7 +34,7 @@ static const scalar contactFraction = 1e-9;
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::rigidBody::integrateShape
+void Foam::rigidBody::integrateSection
 (
     const uniformGrid& grid,
     scalar& volume,
@@ -83,6 +87,39 @@ void Foam::rigidBody::integrateShape
 }
 
 
+void Foam::rigidBody::integrateVolume
+(
+    scalar& volume,
+    point& centroid
+) const
+{
+    const boundBox bb(shape_->bounds());
+    const vector h((bb.max() - bb.min())/massLattice3D);
+    scalar V = 0;
+    vector first(Zero);
+    for (label k = 0; k < massLattice3D; ++k)
+    {
+        for (label j = 0; j < massLattice3D; ++j)
+        {
+            for (label i = 0; i < massLattice3D; ++i)
+            {
+                const point lo
+                (
+                    bb.min() + cmptMultiply(vector(i, j, k), h)
+                );
+                const scalar f = shape_->solidFraction(boundBox(lo, lo + h));
+                if (f <= 0) continue;
+                const scalar dV = f*h.x()*h.y()*h.z();
+                V += dV;
+                first += dV*(lo + 0.5*h);
+            }
+        }
+    }
+    volume = V;
+    centroid = V > 0 ? first/V : bb.centre();
+}
+
+
 void Foam::rigidBody::readDegreesOfFreedom
 (
     const dictionary& dict,
@@ -90,18 +127,38 @@ void Foam::rigidBody::readDegreesOfFreedom
     const vector& g
 )
 {
-    const direction e = grid.emptyDir();
-    direction a = (e == 0 ? 1 : 0);
-    direction b = (e == 2 ? 1 : 2);
-    // Heave is the solved direction nearer to gravity's
-    heaveDir_ = mag(g[a]) > mag(g[b]) ? a : b;
-    surgeDir_ = heaveDir_ == a ? b : a;
+    // Heave is the solved direction nearest to gravity's; surge the first
+    // other one, sway (3D) the last
+    heaveDir_ = 0;
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (!grid.solved(d)) continue;
+        if (!grid.solved(heaveDir_) || mag(g[d]) > mag(g[heaveDir_]))
+        {
+            heaveDir_ = d;
+        }
+    }
+    surgeDir_ = heaveDir_;
+    swayDir_ = heaveDir_;
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (!grid.solved(d) || d == heaveDir_) continue;
+        if (surgeDir_ == heaveDir_) surgeDir_ = d;
+        else swayDir_ = d;
+    }
+    const bool is3D = grid.nDim() == 3;
 
     free_ = false;
     pitchFree_ = false;
     const wordList dofs
     (
-        dict.getOrDefault<wordList>("degreesOfFreedom", wordList({"surge", "heave"}))
+        dict.getOrDefault<wordList>
+        (
+            "degreesOfFreedom",
+            is3D
+          ? wordList({"surge", "sway", "heave"})
+          : wordList({"surge", "heave"})
+        )
     );
     for (const word& w : dofs)
     {
@@ -109,11 +166,15 @@ void Foam::rigidBody::readDegreesOfFreedom
         {
             free_[surgeDir_] = true;
         }
+        else if (w == "sway" && is3D)
+        {
+            free_[swayDir_] = true;
+        }
         else if (w == "heave")
         {
             free_[heaveDir_] = true;
         }
-        else if (w == "pitch")
+        else if (w == "pitch" && !is3D)
         {
             pitchFree_ = true;
         }
@@ -121,11 +182,24 @@ void Foam::rigidBody::readDegreesOfFreedom
         {
             FatalIOErrorInFunction(dict)
                 << "body " << name_ << ", degreesOfFreedom: unknown degree"
-                << " of freedom " << w << nl
-                << "    Valid in 2D: surge (along "
-                << vector::componentNames[surgeDir_] << "), heave (along "
-                << vector::componentNames[heaveDir_] << "), pitch"
-                << exit(FatalIOError);
+                << " of freedom " << w << nl << "    Valid in "
+                << (is3D ? "3D" : "2D") << ": surge (along "
+                << vector::componentNames[surgeDir_] << "), ";
+            if (is3D)
+            {
+                FatalIOError
+                    << "sway (along " << vector::componentNames[swayDir_]
+                    << "), heave (along "
+                    << vector::componentNames[heaveDir_] << "); bodies"
+                    << " turn in 2D only (pitch)";
+            }
+            else
+            {
+                FatalIOError
+                    << "heave (along " << vector::componentNames[heaveDir_]
+                    << "), pitch";
+            }
+            FatalIOError << exit(FatalIOError);
         }
     }
     if (!pitchFree_ && dict.found("moment"))
@@ -135,6 +209,20 @@ void Foam::rigidBody::readDegreesOfFreedom
             << " degreesOfFreedom " << dofs << ": the moment would turn"
             << " nothing. Add pitch to degreesOfFreedom or remove moment"
             << exit(FatalIOError);
+    }
+    if (is3D)
+    {
+        for (const word k : {"angle", "angularVelocity", "momentOfInertia"})
+        {
+            if (dict.found(k))
+            {
+                FatalIOErrorInFunction(dict)
+                    << "body " << name_ << ": " << k << " is given, but"
+                    << " bodies turn in 2D only: a 3D body translates"
+                    << " (surge, sway, heave). Remove " << k
+                    << exit(FatalIOError);
+            }
+        }
     }
 }
 
@@ -214,6 +302,7 @@ Foam::rigidBody::rigidBody
     inertia_(0),
     heaveDir_(1),
     surgeDir_(0),
+    swayDir_(2),
     free_(false),
     pitchFree_(false),
     X_(Zero),
@@ -233,12 +322,6 @@ Foam::rigidBody::rigidBody
     holdForce_(Zero),
     kickForce_(Zero)
 {
-    if (grid.nDim() != 2)
-    {
-        FatalIOErrorInFunction(dict)
-            << "body " << name_ << ": rigid bodies are implemented for 2D"
-            << " meshes (one cell thick) only" << exit(FatalIOError);
-    }
     dictionaryCheck check(dict, keywords());
     check.warn();
 
@@ -246,13 +329,22 @@ Foam::rigidBody::rigidBody
     readShape(dict, grid);
 
     // The mass properties of the shape as given (before its angle)
+    const bool is3D = grid.nDim() == 3;
     scalar unitInertia = 0;
-    integrateShape(grid, volume_, centre0_, unitInertia);
+    if (is3D)
+    {
+        integrateVolume(volume_, centre0_);
+    }
+    else
+    {
+        integrateSection(grid, volume_, centre0_, unitInertia);
+    }
     if (volume_ <= 0)
     {
         FatalIOErrorInFunction(dict)
-            << "body " << name_ << ": the shape has no area in the plane of"
-            << " the mesh" << exit(FatalIOError);
+            << "body " << name_ << ": the shape has no "
+            << (is3D ? "volume" : "area in the plane of the mesh")
+            << exit(FatalIOError);
     }
 
     const bool hasDensity = dict.found("density");
@@ -292,12 +384,16 @@ Foam::rigidBody::rigidBody
         const point c(dict.get<point>("centreOfMass"));
         // Parallel axes from the centroid to the given centre
         vector d(c - centre0_);
-        d[grid.emptyDir()] = 0;
+        if (!is3D) d[grid.emptyDir()] = 0;
         inertia_ += mass_*magSqr(d);
         centre0_ = c;
     }
     inertia_ = dict.getOrDefault<scalar>("momentOfInertia", inertia_);
-    if (inertia_ <= 0)
+    if (is3D)
+    {
+        inertia_ = 0;   // a 3D body does not turn
+    }
+    else if (inertia_ <= 0)
     {
         FatalIOErrorInFunction(dict)
             << "body " << name_ << ": momentOfInertia " << inertia_
@@ -315,6 +411,7 @@ Foam::rigidBody::rigidBody
         << mass_/volume_ << "), centre of mass " << centre0_
         << ", moment of inertia " << inertia_ << " kg m^2, free:";
     if (free_[surgeDir_]) Info<< " surge";
+    if (is3D && free_[swayDir_]) Info<< " sway";
     if (free_[heaveDir_]) Info<< " heave";
     if (pitchFree_) Info<< " pitch";
     Info<< endl;

@@ -14,21 +14,27 @@ Description
     its shape (a solidShape, moved as a moving solid of the solidGeometry),
     its mass properties, its free degrees of freedom and its state.
 
-    2D only (a one-cell-thick mesh): the body spans the mesh's thickness,
-    and its mass, volume and moment of inertia are those of that slab.
-    The degrees of freedom are named for the plane of the mesh: heave along
+    2D (a one-cell-thick mesh): the body spans the mesh's thickness, and
+    its mass, volume and moment of inertia are those of that slab. The
+    degrees of freedom are named for the plane of the mesh: heave along
     gravity, surge the other solved direction, pitch the rotation about the
     empty direction through the centre of mass, positive from the first
     section axis towards the second (x towards y in an x-y mesh, x towards
     z in an x-z mesh). A pitching body's shape must rotate: a polygon or a
     triSurface (a box is cut as the polygon of its corners).
 
-    Mass properties: the area, centroid and moment of inertia of the shape
-    are integrated from its exact solid fractions on a lattice of
+    3D: the body translates, heave along gravity, surge along the first
+    other direction, sway along the last (x, y in a z-up mesh); rotation
+    (pitch, and the entries angle, angularVelocity, momentOfInertia) is
+    refused: bodies turn in 2D only.
+
+    Mass properties: 2D, the area, centroid and moment of inertia of the
+    shape are integrated from its exact solid fractions on a lattice of
     massLattice x massLattice boxes over its bounds (the area is exact for
     box and polygon, the centroid and inertia carry the lattice's cut boxes,
-    a relative error below 1e-5 for the 256-box lattice). centreOfMass and
-    momentOfInertia override them.
+    a relative error below 1e-5 for the 256-box lattice); 3D, the volume
+    and centroid on massLattice3D^3 boxes. centreOfMass and momentOfInertia
+    override them.
 
     The state is the displacement X of the reference placement (the shape
     as given) and the velocity V, which lives half a step behind the
@@ -40,13 +46,13 @@ Usage
         Property         | Description                          | Required | Default
         shape            | solidShape dictionary (type box, polygon, triSurface) | yes |
         density          | body density (kg/m^3), or mass       | one of the two |
-        mass             | body mass (kg) of the mesh-thick slab | one of the two |
+        mass             | body mass (kg; 2D: of the mesh-thick slab) | one of the two |
         centreOfMass     | centre of mass                       | no       | centroid of the shape
-        momentOfInertia  | about the centre of mass, empty axis (kg m^2) | no | from the shape, uniform density
+        momentOfInertia  | 2D: about the centre of mass, empty axis (kg m^2) | no | from the shape, uniform density
         velocity         | initial velocity                     | no       | (0 0 0)
         angle            | initial pitch angle (degrees) of the shape as given | no | 0
         angularVelocity  | initial pitch rate (rad/s)           | no       | 0
-        degreesOfFreedom | free motions: surge, heave, pitch    | no       | (surge heave)
+        degreesOfFreedom | free motions: surge, heave, pitch (2D); surge, sway, heave (3D) | no | (surge heave); 3D (surge sway heave)
         force            | constant external force (N)          | no       | (0 0 0)
         moment           | constant external moment about the centre of mass, pitch (N m; needs pitch free) | no | 0
     \endtable
@@ -81,6 +87,9 @@ public:
     //  integrated on
     static const label massLattice;
 
+    //- Boxes per direction of the 3D lattice
+    static const label massLattice3D;
+
 
 private:
 
@@ -100,9 +109,10 @@ private:
         //- Moment of inertia about the centre of mass, empty axis
         scalar inertia_;
 
-        //- Heave (along gravity) and surge directions
+        //- Heave (along gravity), surge and (3D) sway directions
         direction heaveDir_;
         direction surgeDir_;
+        direction swayDir_;
 
         //- Free translation per Cartesian direction, free pitch
         FixedList<bool, 3> free_;
@@ -154,15 +164,19 @@ private:
 
     // Private Member Functions
 
-        //- Area, centroid and moment of inertia (per unit density) of the
+        //- 2D: volume (the section's area times the mesh's thickness),
+        //  centroid and moment of inertia (per unit density) of the
         //  shape, integrated on the lattice
-        void integrateShape
+        void integrateSection
         (
             const uniformGrid& grid,
             scalar& volume,
             point& centroid,
             scalar& inertia
         ) const;
+
+        //- 3D: volume and centroid of the shape, on the 3D lattice
+        void integrateVolume(scalar& volume, point& centroid) const;
 
         //- Read the degrees of freedom, FatalIOError for unknown ones
         void readDegreesOfFreedom
@@ -207,6 +221,7 @@ public:
         scalar momentOfInertia() const { return inertia_; }
         direction heaveDir() const { return heaveDir_; }
         direction surgeDir() const { return surgeDir_; }
+        direction swayDir() const { return swayDir_; }
 
         //- Is translation along direction d free?
         bool free(const direction d) const { return free_[d]; }

@@ -538,11 +538,7 @@ void Foam::rigidBodies::hold
         if (j/3 != bi || label(j % 3) == e) continue;
         const direction d = j % 3;
         r[k] = n[d];
-        Vn += n[d]*
-        (
-            Vstar[d]
-          + dt*(vol*dotJ(j, p.primitiveField()) + Fc_[j])/b.mass()
-        );
+        Vn += n[d]*(Vstar[d] + dt*dofForce(j, p)/b.mass());
     }
 
     // A force R r moves the free directions by dt/(rho Vol) S^-1 r R (S
@@ -572,7 +568,55 @@ void Foam::rigidBodies::hold
 }
 
 
-void Foam::rigidBodies::project
+Foam::scalar Foam::rigidBodies::dofMass(const label j) const
+{
+    const rigidBody& b = bodies_[j/3];
+    return label(j % 3) == picin_.grid().emptyDir()
+      ? b.momentOfInertia()
+      : b.mass();
+}
+
+
+Foam::scalar Foam::rigidBodies::dofForce
+(
+    const label j,
+    const volScalarField& p
+) const
+{
+    return picin_.grid().cellVolume()*dotJ(j, p.primitiveField()) + Fc_[j];
+}
+
+
+void Foam::rigidBodies::predict
+(
+    const List<bool>& liquid,
+    const scalar rho,
+    const scalar dt,
+    List<vector>& Vstar,
+    List<scalar>& omegaStar
+)
+{
+    solidGeometry& solids = picin_.solids();
+    const uniformGrid& grid = picin_.grid();
+    const vector& g = picin_.g();
+    forAll(bodies_, bi)
+    {
+        rigidBody& b = bodies_[bi];
+        const vector Fext(b.updateExternalForce(g, dt));
+        Vstar[bi] = b.constrain(b.velocity() + dt*(g + Fext/b.mass()));
+        omegaStar[bi] = b.pitchFree()
+          ? b.angularVelocity() + dt*b.externalMoment()/b.momentOfInertia()
+          : 0;
+        solids.resetVelocity(b.shape(), Vstar[bi], omegaStar[bi], b.centre());
+        for (direction d = 0; d < 3; ++d)
+        {
+            if (grid.solved(d) || b.pitchFree()) buildJ(bi, d, liquid, rho);
+        }
+    }
+}
+
+
+void Foam::rigidBodies::solveRest
 (
     pressureProjection& projection,
     faceVelocity& U,
@@ -582,70 +626,37 @@ void Foam::rigidBodies::project
     const scalar dt
 )
 {
-    solidGeometry& solids = picin_.solids();
     const uniformGrid& grid = picin_.grid();
-    const vector& g = picin_.g();
     const List<bool>& liquid = surface.liquid();
-    const scalar vol = grid.cellVolume();
-
-    // The bodies' velocities after gravity and the external forces and
-    // moments, on the faces they close
-    const label e = grid.emptyDir();
-    List<vector> Vstar(bodies_.size());
-    List<scalar> omegaStar(bodies_.size());
-    forAll(bodies_, bi)
-    {
-        rigidBody& b = bodies_[bi];
-        const vector Fext(b.updateExternalForce(g, dt));
-        Vstar[bi] = b.constrain(b.velocity() + dt*(g + Fext/b.mass()));
-        omegaStar[bi] = b.pitchFree()
-          ? b.angularVelocity() + dt*b.externalMoment()/b.momentOfInertia()
-          : 0;
-        solids.resetVelocity
-        (
-            b.shape(),
-            Vstar[bi],
-            omegaStar[bi],
-            b.centre()
-        );
-        for (direction d = 0; d < 3; ++d)
-        {
-            if (grid.solved(d) || b.pitchFree()) buildJ(bi, d, liquid, rho);
-        }
-    }
-
-    // The mass of a free direction: the body's mass, or its moment of
-    // inertia for pitch
-    const auto dofMass = [&](const label j)
-    {
-        const rigidBody& b = bodies_[j/3];
-        return label(j % 3) == label(e) ? b.momentOfInertia() : b.mass();
-    };
-
-    // L p0 = -(rho/dt) div(u*, V*) - rho J M^-1 Fc
     projection.divergence(U, div_);
     fvScalarMatrix pEqn(p, p.dimensions()/dimArea);
+    scalarField& source = pEqn.source();
+    forAll(source, celli)
     {
-        scalarField& source = pEqn.source();
-        forAll(source, celli)
+        const label c = grid.cellIndex(celli);
+        source[celli] = liquid[c] ? -rho/dt*div_[c] : 0;
+    }
+    for (const label j : dofs_)
+    {
+        const scalar s = rho*Fc_[j]/dofMass(j);
+        forAll(Jcell_[j], i)
         {
-            const label c = grid.cellIndex(celli);
-            source[celli] = liquid[c] ? -rho/dt*div_[c] : 0;
-        }
-        for (const label j : dofs_)
-        {
-            const scalar s = rho*Fc_[j]/dofMass(j);
-            forAll(Jcell_[j], i)
-            {
-                source[grid.cellLabel(Jcell_[j][i])] -= s*Jvalue_[j][i];
-            }
+            source[grid.cellLabel(Jcell_[j][i])] -= s*Jvalue_[j][i];
         }
     }
     projection.assemble(pEqn, U, surface);
     projection.solveMatrix(pEqn, p, "p");
+}
 
-    // L Y_k = J_k
-    const label nDof = dofs_.size();
+
+void Foam::rigidBodies::solveResponses
+(
+    pressureProjection& projection,
+    faceVelocity& U,
+    const freeSurface& surface
+)
+{
+    const uniformGrid& grid = picin_.grid();
     forAll(dofs_, k)
     {
         const label j = dofs_[k];
@@ -665,60 +676,66 @@ void Foam::rigidBodies::project
         projection.assemble(yEqn, U, surface);
         projection.solveMatrix(yEqn, Y, "p");
     }
+}
 
-    // Woodbury: (M/(rho Vol) + J^T Y) w = J^T p0, p = p0 - Y w
-    scalarSquareMatrix S(nDof, Zero);
-    labelList pivot(nDof);
-    if (nDof)
+
+void Foam::rigidBodies::woodbury
+(
+    volScalarField& p,
+    const scalar rho,
+    scalarSquareMatrix& S,
+    labelList& pivot
+)
+{
+    const label nDof = dofs_.size();
+    if (!nDof) return;
+    const scalar vol = picin_.grid().cellVolume();
+    List<scalar> w(nDof);
+    forAll(dofs_, k)
     {
-        List<scalar> w(nDof);
-        forAll(dofs_, k)
-        {
-            const label j = dofs_[k];
-            S(k, k) = dofMass(j)/(rho*vol);
-            forAll(dofs_, l)
-            {
-                S(k, l) += dotJ(j, Y_[l].primitiveField());
-            }
-            w[k] = dotJ(j, p.primitiveField());
-        }
-        LUDecompose(S, pivot);
-        LUBacksubstitute(S, pivot, w);
-        scalarField& pi = p.primitiveFieldRef();
+        const label j = dofs_[k];
+        S(k, k) = dofMass(j)/(rho*vol);
         forAll(dofs_, l)
         {
-            pi -= w[l]*Y_[l].primitiveField();
+            S(k, l) += dotJ(j, Y_[l].primitiveField());
         }
+        w[k] = dotJ(j, p.primitiveField());
     }
-
-    // The holds (static friction) with the step's own pressure
-    forAll(bodies_, bi)
+    LUDecompose(S, pivot);
+    LUBacksubstitute(S, pivot, w);
+    scalarField& pi = p.primitiveFieldRef();
+    forAll(dofs_, l)
     {
-        if (bodies_[bi].holding())
-        {
-            hold(bi, S, pivot, Vstar[bi], p, rho, dt);
-        }
+        pi -= w[l]*Y_[l].primitiveField();
     }
-    p.correctBoundaryConditions();
+}
 
-    // The fluid force and the new velocities
+
+void Foam::rigidBodies::correctBodies
+(
+    const volScalarField& p,
+    const List<vector>& Vstar,
+    const List<scalar>& omegaStar,
+    const scalar dt
+)
+{
+    solidGeometry& solids = picin_.solids();
+    const uniformGrid& grid = picin_.grid();
+    const label e = grid.emptyDir();
     forAll(bodies_, bi)
     {
         rigidBody& b = bodies_[bi];
         vector F(Zero);
         for (direction d = 0; d < 3; ++d)
         {
-            if (grid.solved(d))
-            {
-                F[d] = vol*dotJ(3*bi + d, p.primitiveField()) + Fc_[3*bi + d];
-            }
+            if (grid.solved(d)) F[d] = dofForce(3*bi + d, p);
         }
         b.setFluidForce(F);
         b.setNewVelocity(b.constrain(Vstar[bi] + dt*F/b.mass()));
         scalar moment = 0;
         if (b.pitchFree())
         {
-            moment = vol*dotJ(3*bi + e, p.primitiveField()) + Fc_[3*bi + e];
+            moment = dofForce(3*bi + e, p);
             b.setNewAngularVelocity
             (
                 omegaStar[bi] + dt*moment/b.momentOfInertia()
@@ -733,6 +750,46 @@ void Foam::rigidBodies::project
             b.centre()
         );
     }
+}
+
+
+void Foam::rigidBodies::project
+(
+    pressureProjection& projection,
+    faceVelocity& U,
+    const freeSurface& surface,
+    volScalarField& p,
+    const scalar rho,
+    const scalar dt
+)
+{
+    // The bodies' velocities after gravity and the external forces and
+    // moments, on the faces they close; their J and Fc
+    List<vector> Vstar(bodies_.size());
+    List<scalar> omegaStar(bodies_.size());
+    predict(surface.liquid(), rho, dt, Vstar, omegaStar);
+
+    // L p0 = -(rho/dt) div(u*, V*) - rho J M^-1 Fc; L Y_k = J_k
+    solveRest(projection, U, surface, p, rho, dt);
+    solveResponses(projection, U, surface);
+
+    // Woodbury: (M/(rho Vol) + J^T Y) w = J^T p0, p = p0 - Y w
+    scalarSquareMatrix S(dofs_.size(), Zero);
+    labelList pivot(dofs_.size());
+    woodbury(p, rho, S, pivot);
+
+    // The holds (static friction) with the step's own pressure
+    forAll(bodies_, bi)
+    {
+        if (bodies_[bi].holding())
+        {
+            hold(bi, S, pivot, Vstar[bi], p, rho, dt);
+        }
+    }
+    p.correctBoundaryConditions();
+
+    // The fluid force and the new velocities
+    correctBodies(p, Vstar, omegaStar, dt);
 
     projection.correctFaces(U, surface, p, dt/rho);
 }

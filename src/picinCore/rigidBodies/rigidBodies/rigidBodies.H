@@ -217,6 +217,65 @@ class rigidBodies
             const scalar dt
         );
 
+        //- The mass of free direction j: the body's mass, or its moment
+        //  of inertia for pitch
+        scalar dofMass(const label j) const;
+
+        //- The fluid force (moment for pitch) of p along direction j,
+        //  Vol J_j p + Fc_j
+        scalar dofForce(const label j, const volScalarField& p) const;
+
+        //- The bodies' velocities after gravity and the external forces
+        //  and moments (Vstar, omegaStar) on the faces they close, their
+        //  J and Fc
+        void predict
+        (
+            const List<bool>& liquid,
+            const scalar rho,
+            const scalar dt,
+            List<vector>& Vstar,
+            List<scalar>& omegaStar
+        );
+
+        //- L p0 = -(rho/dt) div(u*, V*) - rho J M^-1 Fc into p
+        void solveRest
+        (
+            pressureProjection& projection,
+            faceVelocity& U,
+            const freeSurface& surface,
+            volScalarField& p,
+            const scalar rho,
+            const scalar dt
+        );
+
+        //- L Y_k = J_k per free direction
+        void solveResponses
+        (
+            pressureProjection& projection,
+            faceVelocity& U,
+            const freeSurface& surface
+        );
+
+        //- p = p0 - Y w with (M/(rho Vol) + J^T Y) w = J^T p0; S returns
+        //  the k x k matrix LU-decomposed, with its pivots
+        void woodbury
+        (
+            volScalarField& p,
+            const scalar rho,
+            scalarSquareMatrix& S,
+            labelList& pivot
+        );
+
+        //- The fluid forces and moments of p and the bodies' new
+        //  velocities, on the faces they close
+        void correctBodies
+        (
+            const volScalarField& p,
+            const List<vector>& Vstar,
+            const List<scalar>& omegaStar,
+            const scalar dt
+        );
+
         //- sum_i J_j,i f_i over J of index j (f per mesh cell)
         scalar dotJ(const label j, const scalarField& f) const;
 

@@ -127,25 +127,7 @@ void Foam::rigidBody::readDegreesOfFreedom
     const vector& g
 )
 {
-    // Heave is the solved direction nearest to gravity's; surge the first
-    // other one, sway (3D) the last
-    heaveDir_ = 0;
-    for (direction d = 0; d < 3; ++d)
-    {
-        if (!grid.solved(d)) continue;
-        if (!grid.solved(heaveDir_) || mag(g[d]) > mag(g[heaveDir_]))
-        {
-            heaveDir_ = d;
-        }
-    }
-    surgeDir_ = heaveDir_;
-    swayDir_ = heaveDir_;
-    for (direction d = 0; d < 3; ++d)
-    {
-        if (!grid.solved(d) || d == heaveDir_) continue;
-        if (surgeDir_ == heaveDir_) surgeDir_ = d;
-        else swayDir_ = d;
-    }
+    setDirections(grid, g);
     const bool is3D = grid.nDim() == 3;
 
     free_ = false;
@@ -210,18 +192,44 @@ void Foam::rigidBody::readDegreesOfFreedom
             << " nothing. Add pitch to degreesOfFreedom or remove moment"
             << exit(FatalIOError);
     }
-    if (is3D)
+    if (is3D) refuseRotation(dict);
+}
+
+
+void Foam::rigidBody::setDirections(const uniformGrid& grid, const vector& g)
+{
+    // Heave is the solved direction nearest to gravity's; surge the first
+    // other one, sway (3D) the last
+    heaveDir_ = 0;
+    for (direction d = 0; d < 3; ++d)
     {
-        for (const word k : {"angle", "angularVelocity", "momentOfInertia"})
+        if (!grid.solved(d)) continue;
+        if (!grid.solved(heaveDir_) || mag(g[d]) > mag(g[heaveDir_]))
         {
-            if (dict.found(k))
-            {
-                FatalIOErrorInFunction(dict)
-                    << "body " << name_ << ": " << k << " is given, but"
-                    << " bodies turn in 2D only: a 3D body translates"
-                    << " (surge, sway, heave). Remove " << k
-                    << exit(FatalIOError);
-            }
+            heaveDir_ = d;
+        }
+    }
+    surgeDir_ = heaveDir_;
+    swayDir_ = heaveDir_;
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (!grid.solved(d) || d == heaveDir_) continue;
+        if (surgeDir_ == heaveDir_) surgeDir_ = d;
+        else swayDir_ = d;
+    }
+}
+
+
+void Foam::rigidBody::refuseRotation(const dictionary& dict) const
+{
+    for (const word k : {"angle", "angularVelocity", "momentOfInertia"})
+    {
+        if (dict.found(k))
+        {
+            FatalIOErrorInFunction(dict)
+                << "body " << name_ << ": " << k << " is given, but bodies"
+                << " turn in 2D only: a 3D body translates (surge, sway,"
+                << " heave). Remove " << k << exit(FatalIOError);
         }
     }
 }

@@ -186,6 +186,12 @@ private:
             const vector& g
         );
 
+        //- Heave (the solved direction nearest to gravity), surge, sway
+        void setDirections(const uniformGrid& grid, const vector& g);
+
+        //- 3D: FatalIOError for the entries of rotation in dict
+        void refuseRotation(const dictionary& dict) const;
+
         //- The shape of dict (a box as a polygon when it pitches)
         void readShape(const dictionary& dict, const uniformGrid& grid);
 

@@ -176,15 +176,15 @@ def ratios(fp, fi, unit, time="wall time", brief=False):
         lines.append("**The Pareto fronts do not overlap in error** (picinFoam %s, "
                      "interFoam %s %s): no equal-error ratio. %s's most accurate run "
                      "(%s) is beaten by %s's cheapest run that does better (%s), "
-                     "which takes %.2f times its %s for %.2f times its error%s."
+                     "which takes %.3g times its %s for %.2f times its error%s."
                      % (span(ep), span(ei), unit, bname, run_text(best, unit), oname,
                         run_text(other, unit), r, time, other[1] / best[1],
-                        "; so at equal error %s is at least %.2f times faster than %s"
+                        "; so at equal error %s is at least %.3g times faster than %s"
                         % (oname, 1 / r, bname) if r < 1 else
-                        "; %s does not reach that error on these grids (finer ones, "
-                        "the full mode, would tell how much it would cost)" % bname))
+                        "; %s does not reach that error on these grids (a finer "
+                        "grid would tell what it costs)" % bname))
         short.append("no overlap in error: %s beats %s's best error %s"
-                     % (oname, bname, "with %.2f times the %s" % (r, time)))
+                     % (oname, bname, "with %.3g times the %s" % (r, time)))
     lo, hi = max(tp.min(), ti.min()), min(tp.max(), ti.max())
     if lo <= hi:
         levels = [lo, math.sqrt(lo * hi), hi] if hi > lo else [lo]

@@ -24,15 +24,17 @@ Description
         min(f_dynamic, f_SD)                  v_t < |v| <= 2 v_t
         f_dynamic                                   |v| >  2 v_t
         f_SD = f_static + (|v|/v_t - 1)(f_dynamic - f_static)   (eq. 11)
-    and it opposes the motion. It acts through the body's one hook for
+    and it opposes the motion, or, for |v| <= v_t, the applied force (the
+    impending motion). It acts through the body's one hook for
     external forces (rigidBodyForce) and never reverses the motion within a
     step: at most it stops the body.
 
     Static friction (|v| <= v_t) holds the body (rigidBodyForce::
     holdingLimit, limit f_dynamic): the coupled projection finds the force
     that keeps the body at rest with the step's own fluid force, so
-    f_static is the force applied in the step, and a body held in a
-    changing flow does not move. Above v_t the law uses the force applied
+    f_static is the force applied in the step (with M v/dt, which stops a
+    body slower than v_t within the step), and a body held in a changing
+    flow does not move. Above v_t the law uses the force applied
     in the last step (the fluid force of the last projection).
 
     W: the seed paper (following Rogers et al. 2010) takes the caisson's

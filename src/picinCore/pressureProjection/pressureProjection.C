@@ -382,6 +382,26 @@ void Foam::pressureProjection::correctFaces
 }
 
 
+void Foam::pressureProjection::liquidSource
+(
+    const faceVelocity& U,
+    const freeSurface& surface,
+    const scalar rho,
+    const scalar dt,
+    scalarField& source
+)
+{
+    const List<bool>& liquid = surface.liquid();
+    divergence(U, div_);
+    const scalar rhoByDt = rho/dt;
+    forAll(source, celli)
+    {
+        const label c = grid_.cellIndex(celli);
+        source[celli] = liquid[c] ? -rhoByDt*div_[c] : 0;
+    }
+}
+
+
 Foam::solverPerformance Foam::pressureProjection::solve
 (
     faceVelocity& U,
@@ -391,18 +411,8 @@ Foam::solverPerformance Foam::pressureProjection::solve
     const scalar dt
 )
 {
-    const List<bool>& liquid = surface.liquid();
-
-    divergence(U, div_);
-
     fvScalarMatrix pEqn(p, p.dimensions()/dimArea);
-    scalarField& source = pEqn.source();
-    const scalar rhoByDt = rho/dt;
-    forAll(source, celli)
-    {
-        const label c = grid_.cellIndex(celli);
-        source[celli] = liquid[c] ? -rhoByDt*div_[c] : 0;
-    }
+    liquidSource(U, surface, rho, dt, pEqn.source());
     assemble(pEqn, U, surface);
 
     const solverPerformance perf = solveMatrix(pEqn, p, "p");

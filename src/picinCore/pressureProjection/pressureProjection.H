@@ -96,6 +96,17 @@ public:
         //- Divergence of the face flux per structured cell
         void divergence(const faceVelocity& U, scalarField& div) const;
 
+        //- The source of the pressure equation, -(rho/dt) div(u*) on the
+        //  liquid rows, zero elsewhere (per mesh cell)
+        void liquidSource
+        (
+            const faceVelocity& U,
+            const freeSurface& surface,
+            const scalar rho,
+            const scalar dt,
+            scalarField& source
+        );
+
         //- The matrix of the Poisson equation on the liquid (couplings,
         //  ghost-fluid diagonal, unit rows outside); the source must be
         //  set before (it is zeroed outside the liquid)

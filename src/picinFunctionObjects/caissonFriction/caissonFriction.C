@@ -188,7 +188,7 @@ Foam::vector Foam::functionObjects::caissonFriction::force
     const scalar Fa = applied & direction_;
     velocity_ = v;
     applied_ = Fa;
-    if (mag(v) <= vThreshold_)
+    if (staticRegime(v))
     {
         // Static friction: the hold of the projection (holdingLimit)
         friction_ = 0;
@@ -214,7 +214,7 @@ Foam::scalar Foam::functionObjects::caissonFriction::holdingLimit
     vector& n
 ) const
 {
-    if (mag(b.velocity() & direction_) > vThreshold_) return -1;
+    if (!staticRegime(b.velocity() & direction_)) return -1;
     n = direction_;
     return mu_*weight_;
 }
@@ -228,7 +228,7 @@ bool Foam::functionObjects::caissonFriction::execute()
 
 bool Foam::functionObjects::caissonFriction::write()
 {
-    if (mag(velocity_) <= vThreshold_)
+    if (staticRegime(velocity_))
     {
         // Held: the step's applied force and the holding force
         const rigidBody& b = *body_;

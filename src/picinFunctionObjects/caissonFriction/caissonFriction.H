@@ -130,6 +130,15 @@ class caissonFriction
         mutable scalar friction_;
 
 
+    // Private Member Functions
+
+        //- Static friction (the hold) for velocity v along the direction
+        bool staticRegime(const scalar v) const
+        {
+            return mag(v) <= vThreshold_;
+        }
+
+
 public:
 
     //- Runtime type information

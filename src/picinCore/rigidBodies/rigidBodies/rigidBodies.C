@@ -627,15 +627,9 @@ void Foam::rigidBodies::solveRest
 )
 {
     const uniformGrid& grid = picin_.grid();
-    const List<bool>& liquid = surface.liquid();
-    projection.divergence(U, div_);
     fvScalarMatrix pEqn(p, p.dimensions()/dimArea);
     scalarField& source = pEqn.source();
-    forAll(source, celli)
-    {
-        const label c = grid.cellIndex(celli);
-        source[celli] = liquid[c] ? -rho/dt*div_[c] : 0;
-    }
+    projection.liquidSource(U, surface, rho, dt, source);
     for (const label j : dofs_)
     {
         const scalar s = rho*Fc_[j]/dofMass(j);

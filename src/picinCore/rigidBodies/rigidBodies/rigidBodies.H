@@ -171,8 +171,6 @@ class rigidBodies
         //- L^-1 J_k per free direction
         PtrList<volScalarField> Y_;
 
-        //- Divergence scratch
-        scalarField div_;
 
 
     // Private Member Functions

@@ -34,7 +34,7 @@ static const scalar contactFraction = 1e-9;
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::rigidBody::integrateSection
+void Foam::rigidBody::integrateShape
 (
     const uniformGrid& grid,
     scalar& volume,
@@ -42,81 +42,66 @@ void Foam::rigidBody::integrateSection
     scalar& inertia
 ) const
 {
+    // Lattice boxes over the bounds along the solved directions, one box
+    // of the mesh's thickness along the empty one (2D)
     const boundBox bb(shape_->bounds());
-    const direction e = grid.emptyDir();
-    const scalar thickness = grid.spacing()[e];
-    direction a = (e == 0 ? 1 : 0);
-    direction b = (e == 2 ? 1 : 2);
-
-    const scalar ha = (bb.max()[a] - bb.min()[a])/massLattice;
-    const scalar hb = (bb.max()[b] - bb.min()[b])/massLattice;
-
-    scalar area = 0;
-    vector first(Zero);
-    scalar second = 0;
-    for (label i = 0; i < massLattice; ++i)
+    const label e = grid.emptyDir();
+    const label nBox = e < 0 ? massLattice3D : massLattice;
+    labelVector n(1, 1, 1);
+    point lo0(bb.min());
+    vector h(Zero);
+    for (direction d = 0; d < 3; ++d)
     {
-        for (label j = 0; j < massLattice; ++j)
+        if (grid.solved(d))
         {
-            point lo(Zero), hi(Zero);
-            lo[a] = bb.min()[a] + i*ha;
-            hi[a] = lo[a] + ha;
-            lo[b] = bb.min()[b] + j*hb;
-            hi[b] = lo[b] + hb;
-            lo[e] = grid.origin()[e];
-            hi[e] = lo[e] + thickness;
-            const scalar f = shape_->solidFraction(boundBox(lo, hi));
-            if (f <= 0) continue;
-            const scalar dA = f*ha*hb;
-            point c(0.5*(lo + hi));
-            c[e] = 0;
-            area += dA;
-            first += dA*c;
-            // The box's own second moment (ha^2 + hb^2)/12 per area
-            second += dA*(magSqr(c) + (sqr(ha) + sqr(hb))/12);
+            n[d] = nBox;
+            h[d] = (bb.max()[d] - bb.min()[d])/nBox;
+        }
+        else
+        {
+            lo0[d] = grid.origin()[d];
+            h[d] = grid.spacing()[d];
         }
     }
+    // 2D: the box's own second moment about the empty axis per volume
+    const scalar own = e < 0 ? 0 : (magSqr(h) - sqr(h[e]))/12;
 
-    volume = area*thickness;
-    centroid = area > 0 ? first/area : bb.centre();
-    centroid[e] = bb.centre()[e];
-    point c2(centroid);
-    c2[e] = 0;
-    // Parallel axes: about the centroid, per unit density
-    inertia = (second - area*magSqr(c2))*thickness;
-}
-
-
-void Foam::rigidBody::integrateVolume
-(
-    scalar& volume,
-    point& centroid
-) const
-{
-    const boundBox bb(shape_->bounds());
-    const vector h((bb.max() - bb.min())/massLattice3D);
     scalar V = 0;
     vector first(Zero);
-    for (label k = 0; k < massLattice3D; ++k)
+    scalar second = 0;
+    for (label k = 0; k < n.z(); ++k)
     {
-        for (label j = 0; j < massLattice3D; ++j)
+        for (label j = 0; j < n.y(); ++j)
         {
-            for (label i = 0; i < massLattice3D; ++i)
+            for (label i = 0; i < n.x(); ++i)
             {
-                const point lo
-                (
-                    bb.min() + cmptMultiply(vector(i, j, k), h)
-                );
+                const point lo(lo0 + cmptMultiply(vector(i, j, k), h));
                 const scalar f = shape_->solidFraction(boundBox(lo, lo + h));
                 if (f <= 0) continue;
                 const scalar dV = f*h.x()*h.y()*h.z();
+                point c(lo + 0.5*h);
                 V += dV;
-                first += dV*(lo + 0.5*h);
+                first += dV*c;
+                if (e >= 0)
+                {
+                    c[e] = 0;
+                    second += dV*(magSqr(c) + own);
+                }
             }
         }
     }
+
     volume = V;
     centroid = V > 0 ? first/V : bb.centre();
+    inertia = 0;
+    if (e >= 0)
+    {
+        centroid[e] = bb.centre()[e];
+        point c2(centroid);
+        c2[e] = 0;
+        // Parallel axes: about the centroid, per unit density
+        inertia = second - V*magSqr(c2);
+    }
 }
 
 
@@ -339,14 +324,7 @@ Foam::rigidBody::rigidBody
     // The mass properties of the shape as given (before its angle)
     const bool is3D = grid.nDim() == 3;
     scalar unitInertia = 0;
-    if (is3D)
-    {
-        integrateVolume(volume_, centre0_);
-    }
-    else
-    {
-        integrateSection(grid, volume_, centre0_, unitInertia);
-    }
+    integrateShape(grid, volume_, centre0_, unitInertia);
     if (volume_ <= 0)
     {
         FatalIOErrorInFunction(dict)
@@ -523,9 +501,9 @@ void Foam::rigidBody::kick
 {
     vector dv(constrain(dV));
     kickForce_ = dt > 0 ? mass_*dv/dt : vector(Zero);
-    const scalar R = holdForce_ & holdDir_;
-    if (holding() && mag(R) < holdLimit_ && dt > 0)
+    if (heldAtRest() && dt > 0)
     {
+        const scalar R = holdForce_ & holdDir_;
         // The body is held at rest (the projection's holding force R is
         // within the limit): the hold absorbs the kick along its
         // direction as far as the limit allows, R becoming R - M dv_n/dt
@@ -545,7 +523,7 @@ void Foam::rigidBody::kick
 void Foam::rigidBody::advance(const scalar dt, const uniformGrid& grid)
 {
     V_ = constrain(Vnew_);
-    if (holding() && mag(holdForce_ & holdDir_) < holdLimit_)
+    if (heldAtRest())
     {
         // Held at rest: the hold zeroes the velocity along it to round-off
         V_ -= (V_ & holdDir_)*holdDir_;

@@ -164,19 +164,16 @@ private:
 
     // Private Member Functions
 
-        //- 2D: volume (the section's area times the mesh's thickness),
-        //  centroid and moment of inertia (per unit density) of the
-        //  shape, integrated on the lattice
-        void integrateSection
+        //- Volume, centroid and (2D) moment of inertia about the empty
+        //  axis per unit density of the shape, on the lattice (2D: the
+        //  mesh-thick slab; 3D: inertia 0, the body does not turn)
+        void integrateShape
         (
             const uniformGrid& grid,
             scalar& volume,
             point& centroid,
             scalar& inertia
         ) const;
-
-        //- 3D: volume and centroid of the shape, on the 3D lattice
-        void integrateVolume(scalar& volume, point& centroid) const;
 
         //- Read the degrees of freedom, FatalIOError for unknown ones
         void readDegreesOfFreedom
@@ -272,6 +269,12 @@ public:
         const vector& holdDirection() const { return holdDir_; }
         scalar holdLimit() const { return holdLimit_; }
         const vector& holdingForce() const { return holdForce_; }
+
+        //- Held at rest: a hold whose force is within its limit
+        bool heldAtRest() const
+        {
+            return holding() && mag(holdForce_ & holdDir_) < holdLimit_;
+        }
 
         //- The force of the step's kick (the particles pushed out), free
         //  directions, before the hold takes its part

@@ -140,6 +140,18 @@ bool Foam::functionObjects::caissonFriction::read(const dictionary& dict)
             << "    Name one of the bodies of constant/bodies"
             << exit(FatalIOError);
     }
+    for (const rigidBodyForce* f : body_->forces())
+    {
+        // One hook at most holds a body (rigidBody::updateExternalForce)
+        if (f != this && dynamic_cast<const caissonFriction*>(f))
+        {
+            FatalIOErrorInFunction(dict)
+                << "body " << bodyName << " has a friction already ("
+                << f->forceName() << "): two frictions would both hold it"
+                << nl << "    Give the body one caissonFriction"
+                << exit(FatalIOError);
+        }
+    }
 
     mu_ = dict.get<scalar>("mu");
     vThreshold_ = dict.get<scalar>("thresholdVelocity");

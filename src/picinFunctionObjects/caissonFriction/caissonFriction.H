@@ -72,6 +72,7 @@ Usage
 
     The friction acts in every step: timeStart, timeEnd, executeControl
     and executeInterval are refused.
+    One caissonFriction per body: a second on the same body is refused.
 
 SourceFiles
     caissonFriction.C

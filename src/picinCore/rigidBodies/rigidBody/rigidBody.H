@@ -289,6 +289,12 @@ public:
 
         // External forces
 
+            //- The hooks plugged in, in order
+            const DynamicList<rigidBodyForce*>& forces() const
+            {
+                return forces_;
+            }
+
             void addForce(rigidBodyForce& f);
             void removeForce(rigidBodyForce& f);
 

@@ -209,6 +209,71 @@ def moment(a):
           "Mext in body.dat from %g to %g N m (the moment given: %g)" % (Mext.min(), Mext.max(), a.moment))
 
 
+# body.dat's world columns (3D): angular velocity, fluid and external moment,
+# rotation vector (degrees)
+W_COLS, MEXT_COLS, ROT_COLS = slice(21, 24), slice(27, 30), slice(33, 36)
+
+
+def moment3D(a):
+    """Constant moment about principal axis a.axis from rest: the angular
+    acceleration M/I about that axis alone, the rotation vector M t^2/(2 I)"""
+    d = body(a.case, a.body)
+    t, w, rot = d[:, 0], d[:, W_COLS], np.radians(d[:, ROT_COLS])
+    k = a.axis
+    h = len(t)//2
+    slope = np.polyfit(t[h:], w[h:, k], 1)[0]
+    expect = a.moment/a.inertia
+    err = abs(slope/expect - 1)
+    check(a.name + ".accel", err < 1e-4,
+          "angular acceleration about axis %d %.8g rad/s2 under the moment %g N m, M/I = %.8g (%.2g relative, limit 1e-4)"
+          % (k, slope, a.moment, expect, err))
+    others = np.delete(w, k, axis=1)
+    off = abs(others).max()/abs(w[:, k]).max()
+    check(a.name + ".principal", off < 1e-9,
+          "angular velocity about the other axes %.2g of that about axis %d (limit 1e-9)" % (off, k))
+    # the step's angular velocity summed over the steps: above M t^2/(2I) by dt/t
+    dt = t[1] - t[0]
+    T = t[-1]
+    theta = 0.5*expect*T**2
+    errT = abs(rot[-1, k]/theta - 1)
+    check(a.name + ".angle", errT < 1.2*dt/T,
+          "rotation at t = %g s %.6g rad, M t^2/(2 I) = %.6g rad (%.2g relative, limit 1.2 dt/t = %.2g)"
+          % (T, rot[-1, k], theta, errT, 1.2*dt/T))
+
+
+def rotationTensor(r):
+    """Right-handed rotation of rotation vector r (radians)"""
+    a = np.linalg.norm(r)
+    if a == 0:
+        return np.eye(3)
+    n = r/a
+    W = np.array([[0, -n[2], n[1]], [n[2], 0, -n[0]], [-n[1], n[0], 0]])
+    return np.cos(a)*np.eye(3) + np.sin(a)*W + (1 - np.cos(a))*np.outer(n, n)
+
+
+def spin3D(a):
+    """Torque-free rotation: the angular momentum Q I0 Q^T omega (world) and the
+    kinetic energy constant, as fractions of their start values"""
+    d = body(a.case, a.body)
+    t, w, rot = d[:, 0], d[:, W_COLS], np.radians(d[:, ROT_COLS])
+    I0 = np.diag(a.inertia0)
+    L, E = [], []
+    for i in range(len(t)):
+        Q = rotationTensor(rot[i])
+        I = Q @ I0 @ Q.T
+        L.append(I @ w[i])
+        E.append(0.5*w[i] @ I @ w[i])
+    L, E = np.array(L), np.array(E)
+    dL = np.linalg.norm(L - L[0], axis=1).max()/np.linalg.norm(L[0])
+    dE = abs(E - E[0]).max()/E[0]
+    turn = np.linalg.norm(rot[-1])
+    check(a.name + ".angularMomentum", dL < a.tol and turn > 1,
+          "largest change of the angular momentum %.2g of |L| = %.4g N m s over %d steps, turned %.2f rad (limit %g)"
+          % (dL, np.linalg.norm(L[0]), len(t), turn, a.tol))
+    check(a.name + ".energy", dE < a.tol,
+          "largest change of the kinetic energy %.2g of %.4g J (limit %g)" % (dE, E[0], a.tol))
+
+
 def particleVelocities(path):
     """The velocities of an ASCII lagrangian/particles/U"""
     s = open(path).read()
@@ -299,6 +364,14 @@ def main():
     p = sub.add_parser("moment")
     for k in ("name", "case", "body"): p.add_argument(k)
     for k in ("moment", "inertia"): p.add_argument("--" + k, type=float, required=True)
+    p = sub.add_parser("moment3D")
+    for k in ("name", "case", "body"): p.add_argument(k)
+    for k in ("moment", "inertia"): p.add_argument("--" + k, type=float, required=True)
+    p.add_argument("--axis", type=int, required=True)
+    p = sub.add_parser("spin3D")
+    for k in ("name", "case", "body"): p.add_argument(k)
+    p.add_argument("--inertia0", type=float, nargs=3, required=True)
+    p.add_argument("--tol", type=float, required=True)
     p = sub.add_parser("momentum")
     for k in ("name", "case", "body", "end"): p.add_argument(k)
     for k in ("rho", "dx", "bedArea", "water", "tol"): p.add_argument("--" + k, type=float, required=True)
@@ -308,7 +381,8 @@ def main():
     p.add_argument("phrases", nargs="+")
     a = ap.parse_args()
     {"floating": floating, "heave": heave, "pitch": pitch, "sinking": sinking, "stable": stable,
-     "friction": friction, "held": held, "moment": moment, "momentum": momentum, "refused": refused}[a.cmd](a)
+     "friction": friction, "held": held, "moment": moment, "moment3D": moment3D, "spin3D": spin3D,
+     "momentum": momentum, "refused": refused}[a.cmd](a)
     sys.exit(1 if nFail else 0)
 
 

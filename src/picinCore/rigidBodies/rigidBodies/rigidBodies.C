@@ -47,6 +47,10 @@ namespace Foam
     //  explicit force overshoots (nu = 1 m^2/s, dt drag/M = 80: the box
     //  swung to 4.9 m/s)
     static const scalar stiffDrag = 0.5;
+
+    //- Slots per body of J, Fc and the free directions: translation along
+    //  x, y, z, then rotation about x, y, z
+    static const label nSlot = 6;
 }
 
 
@@ -145,15 +149,16 @@ void Foam::rigidBodies::read(const IOobject& io)
 
     // The free directions of the coupled solve
     DynamicList<label> dofs;
-    const label e = grid.emptyDir();
     forAll(bodies_, bi)
     {
         for (direction d = 0; d < 3; ++d)
         {
-            if (bodies_[bi].free(d)) dofs.append(3*bi + d);
+            if (bodies_[bi].free(d)) dofs.append(nSlot*bi + d);
         }
-        // Pitch in the empty direction's slot
-        if (bodies_[bi].pitchFree()) dofs.append(3*bi + e);
+        for (direction a = 0; a < 3; ++a)
+        {
+            if (bodies_[bi].rotationFree(a)) dofs.append(nSlot*bi + 3 + a);
+        }
     }
     dofs_.transfer(dofs);
 
@@ -180,9 +185,9 @@ void Foam::rigidBodies::read(const IOobject& io)
         );
     }
 
-    Jcell_.setSize(3*bodies_.size());
-    Jvalue_.setSize(3*bodies_.size());
-    Fc_.setSize(3*bodies_.size(), 0);
+    Jcell_.setSize(nSlot*bodies_.size());
+    Jvalue_.setSize(nSlot*bodies_.size());
+    Fc_.setSize(nSlot*bodies_.size(), 0);
 
     forAll(bodies_, bi)
     {
@@ -236,12 +241,12 @@ void Foam::rigidBodies::forEachBodyFace
 void Foam::rigidBodies::buildJ
 (
     const label bi,
-    const direction slot,
+    const label slot,
     const List<bool>& liquid,
     const scalar rho
 )
 {
-    const label j = 3*bi + slot;
+    const label j = nSlot*bi + slot;
     DynamicList<label>& cells = Jcell_[j];
     DynamicList<scalar>& vals = Jvalue_[j];
     cells.clear();
@@ -253,16 +258,17 @@ void Foam::rigidBodies::buildJ
     const rigidBody& b = bodies_[bi];
     const labelVector& n = grid.n();
 
-    // Translation along slot: the faces normal to it, velocity 1. Pitch
-    // (slot the empty direction): the faces of both solved directions,
-    // the rotation's velocity at the face centre (a towards b)
-    const bool pitch = !grid.solved(slot);
+    // Translation along slot: the faces normal to it, velocity 1.
+    // Rotation about axis slot - 3: the faces of every solved direction,
+    // the rotation's velocity at the face centre
+    const bool turn = slot >= 3;
+    const direction axis = turn ? slot - 3 : slot;
     const point c0(b.centre());
     const scalarField& fluid = solids.cellFraction();
 
     for (direction d = 0; d < 3; ++d)
     {
-        if (!grid.solved(d) || (!pitch && d != slot)) continue;
+        if (!grid.solved(d) || (!turn && d != axis)) continue;
 
         const scalarField& A = solids.open(d);
         const scalar rh = grid.rSpacing()[d];
@@ -271,7 +277,7 @@ void Foam::rigidBodies::buildJ
         const scalar gd = picin_.g()[d];
 
         // The cell on one side of the face: its J and sub-cell force
-        // (times the lever for pitch)
+        // (times the lever for rotation)
         const auto add = [&]
         (
             const labelVector& c,
@@ -297,7 +303,10 @@ void Foam::rigidBodies::buildJ
             const scalar closed = 1 - A[fi];
             if (closed <= 0) return;
             const scalar lever =
-                pitch ? pitchLever(d, solids.faceBox(d, c).centre() - c0) : 1;
+                turn
+              ? rotationLever(axis, d, solids.faceBox(d, c).centre() - c0)
+              : 1;
+            if (lever == 0) return;
             labelVector below(c);
             below[d] -= 1;
             add(below, closed, 1, lever);   // the body above the face
@@ -307,16 +316,17 @@ void Foam::rigidBodies::buildJ
 }
 
 
-Foam::scalar Foam::rigidBodies::pitchLever
+Foam::scalar Foam::rigidBodies::rotationLever
 (
+    const direction a,
     const direction d,
     const vector& r
-) const
+)
 {
-    const label e = picin_.grid().emptyDir();
-    const label a = (e == 0 ? 1 : 0);
-    const label bAxis = (e == 2 ? 1 : 2);
-    return label(d) == a ? -r[bAxis] : (label(d) == bAxis ? r[a] : 0);
+    // Component d of e_a ^ r
+    vector ea(Zero);
+    ea[a] = 1;
+    return (ea ^ r)[d];
 }
 
 
@@ -362,7 +372,7 @@ void Foam::rigidBodies::viscousForce
     const label bi,
     const scalar rho,
     vector& drag,
-    scalar& dragMoment
+    vector& dragMoment
 )
 {
     rigidBody& b = bodies_[bi];
@@ -374,9 +384,9 @@ void Foam::rigidBodies::viscousForce
         rho*grid.cellVolume()/picin_.particles().particlesPerCell();
 
     vector F(Zero);
-    scalar M = 0;
+    vector M(Zero);
     drag = Zero;
-    dragMoment = 0;
+    dragMoment = Zero;
     for (direction d = 0; d < 3 && nu > 0; ++d)
     {
         if (!grid.solved(d)) continue;
@@ -390,12 +400,14 @@ void Foam::rigidBodies::viscousForce
             coeff *= mp*nu;
             F[d] += f;
             drag[d] += coeff;
-            if (b.pitchFree())
+            if (!b.rotates()) return;
+            const vector r(solids.faceBox(d, c).centre() - b.centre());
+            for (direction a = 0; a < 3; ++a)
             {
-                const scalar lever =
-                    pitchLever(d, solids.faceBox(d, c).centre() - b.centre());
-                M += f*lever;
-                dragMoment += coeff*sqr(lever);
+                if (!b.rotationFree(a)) continue;
+                const scalar lever = rotationLever(a, d, r);
+                M[a] += f*lever;
+                dragMoment[a] += coeff*sqr(lever);
             }
         });
     }
@@ -407,11 +419,11 @@ void Foam::rigidBodies::contact
 (
     const label bi,
     const vector& X0,
-    const scalar angle0
+    const scalar angle0,
+    const tensor& Q0
 )
 {
     const solidGeometry& solids = picin_.solids();
-    const uniformGrid& grid = picin_.grid();
     rigidBody& b = bodies_[bi];
     const scalar tol = contactTolerance*b.volume();
     const auto overlap = [&]()
@@ -423,7 +435,8 @@ void Foam::rigidBodies::contact
         return;
     }
 
-    // The step's motion, one direction at a time from its start. A motion
+    // The step's motion, one direction at a time from its start, the
+    // rotation (all axes at once) last. A motion
     // that adds less than the tolerance to the overlap is taken whole: a
     // body sliding along a flat bed keeps its overlap but for the cells
     // whose sliver of it the fractions snap to zero (0.7% of it for the
@@ -432,44 +445,43 @@ void Foam::rigidBodies::contact
     // than that, step after step
     const vector X1(b.displacement());
     const scalar angle1 = b.angle();
+    const tensor Q1(b.orientation());
     vector X(X0);
-    scalar angle = angle0;
-    const label e = grid.emptyDir();
-    for (direction d = 0; d < 3; ++d)
+    scalar turned = 0;   // the share of the rotation taken
+    const auto at = [&](const direction k, const scalar s)
     {
-        const bool isPitch = label(d) == e;
-        if (isPitch ? !b.pitchFree() : !b.free(d)) continue;
-        b.setPlacement(X, angle);
+        vector Xs(X);
+        scalar ts = turned;
+        if (k == 3) ts = s;
+        else Xs[k] = X0[k] + s*(X1[k] - X0[k]);
+        b.placeBetween(Xs, angle0, Q0, ts, angle1, Q1);
+    };
+    for (direction k = 0; k < 4; ++k)
+    {
+        if (k == 3 ? !b.rotates() : !b.free(k)) continue;
+        at(k, 0);
         const scalar base = max(overlap(), tol) + tol;
-        const auto at = [&](const scalar s)
+        at(k, 1);
+        scalar lo = 1;
+        if (overlap() > base)
         {
-            vector Xs(X);
-            scalar as = angle;
-            if (isPitch) as = angle0 + s*(angle1 - angle0);
-            else Xs[d] = X0[d] + s*(X1[d] - X0[d]);
-            b.setPlacement(Xs, as);
-        };
-        at(1);
-        if (overlap() <= base)
-        {
-            if (isPitch) angle = angle1;
-            else X[d] = X1[d];
-            continue;
+            // The largest share of the motion within the tolerance
+            lo = 0;
+            scalar hi = 1;
+            for (label i = 0; i < contactBisections; ++i)
+            {
+                const scalar mid = 0.5*(lo + hi);
+                at(k, mid);
+                if (overlap() > tol) hi = mid;
+                else lo = mid;
+            }
+            if (k == 3) b.stopRotation();
+            else b.stop(k);
         }
-        // The largest share of the motion within the tolerance
-        scalar lo = 0, hi = 1;
-        for (label k = 0; k < contactBisections; ++k)
-        {
-            const scalar mid = 0.5*(lo + hi);
-            at(mid);
-            if (overlap() > tol) hi = mid;
-            else lo = mid;
-        }
-        if (isPitch) angle = angle0 + lo*(angle1 - angle0);
-        else X[d] = X0[d] + lo*(X1[d] - X0[d]);
-        b.stop(d, grid);
+        if (k == 3) turned = lo;
+        else X[k] = X0[k] + lo*(X1[k] - X0[k]);
     }
-    b.setPlacement(X, angle);
+    b.placeBetween(X, angle0, Q0, turned, angle1, Q1);
 }
 
 
@@ -555,19 +567,22 @@ Foam::wordList Foam::rigidBodies::names() const
 void Foam::rigidBodies::limitDeltaT(const picinSolver& solver, scalar& dt) const
 {
     const scalar h = cmptMin(solver.grid().spacing());
+    const label e = solver.grid().emptyDir();
     forAll(bodies_, bi)
     {
         // The fastest point: translation and the rotation at the corner
         // of the bounds farthest from the centre of mass
         const rigidBody& b = bodies_[bi];
         scalar u = mag(b.velocity());
-        if (b.pitchFree())
+        if (b.rotates())
         {
             const boundBox bb(b.shape().bounds());
-            const label e = solver.grid().emptyDir();
             vector rHi(bb.max() - b.centre()), rLo(bb.min() - b.centre());
-            rHi[e] = 0;
-            rLo[e] = 0;
+            if (e >= 0)
+            {
+                rHi[e] = 0;
+                rLo[e] = 0;
+            }
             u += mag(b.angularVelocity())*max(mag(rHi), mag(rLo));
         }
         if (u > SMALL) dt = min(dt, maxBodyTravel*h/u);
@@ -599,7 +614,6 @@ void Foam::rigidBodies::endStep(picinSolver&)
     const uniformGrid& grid = picin_.grid();
     const scalar mp =
         picin_.rho()*grid.cellVolume()/picin_.particles().particlesPerCell();
-    const label e = grid.emptyDir();
     forAll(bodies_, bi)
     {
         rigidBody& b = bodies_[bi];
@@ -614,17 +628,13 @@ void Foam::rigidBodies::endStep(picinSolver&)
         picin_.solids().pushed(b.shape(), dU, dMoment);
         const vector P(mp*dU);
         const vector M(mp*(dMoment - (b.centre() ^ dU)));
-        b.kick
-        (
-            -P/b.mass(),
-            e >= 0 && b.momentOfInertia() > 0 ? -M[e]/b.momentOfInertia() : 0,
-            runTime.deltaTValue()
-        );
+        b.kick(-P/b.mass(), -M, runTime.deltaTValue());
 
         const vector X0(b.displacement());
         const scalar angle0 = b.angle();
+        const tensor Q0(b.orientation());
         b.advance(runTime.deltaTValue(), picin_.grid());
-        contact(bi, X0, angle0);
+        contact(bi, X0, angle0, Q0);
         b.writeLine(runTime.value());
         Info<< "Body " << b.name() << ": centre " << b.centre()
             << " velocity " << b.velocity() << " fluid force "
@@ -646,9 +656,7 @@ void Foam::rigidBodies::hold
 {
     rigidBody& b = bodies_[bi];
     const vector& n = b.holdDirection();
-    const uniformGrid& grid = picin_.grid();
-    const scalar vol = grid.cellVolume();
-    const label e = grid.emptyDir();
+    const scalar vol = picin_.grid().cellVolume();
 
     // r: the hold's direction over the free directions; Vn: the body's
     // velocity along it without the hold
@@ -657,8 +665,8 @@ void Foam::rigidBodies::hold
     forAll(dofs_, k)
     {
         const label j = dofs_[k];
-        if (j/3 != bi || label(j % 3) == e) continue;
-        const direction d = j % 3;
+        if (j/nSlot != bi || j % nSlot >= 3) continue;
+        const direction d = j % nSlot;
         r[k] = n[d];
         Vn += n[d]*(Vstar[d] + dt*dofForce(j, p)/b.mass());
     }
@@ -690,12 +698,16 @@ void Foam::rigidBodies::hold
 }
 
 
-Foam::scalar Foam::rigidBodies::dofMass(const label j) const
+Foam::scalar Foam::rigidBodies::dofMass(const label j, const label l) const
 {
-    const rigidBody& b = bodies_[j/3];
-    return label(j % 3) == picin_.grid().emptyDir()
-      ? b.momentOfInertia()
-      : b.mass();
+    if (j/nSlot != l/nSlot) return 0;
+    const rigidBody& b = bodies_[j/nSlot];
+    const label sj = j % nSlot, sl = l % nSlot;
+    if (sj < 3 || sl < 3)
+    {
+        return sj == sl ? b.mass() : 0;
+    }
+    return b.inertia()(sj - 3, sl - 3);
 }
 
 
@@ -715,7 +727,7 @@ void Foam::rigidBodies::predictBody
     const scalar rho,
     const scalar dt,
     vector& Vstar,
-    scalar& omegaStar
+    vector& omegaStar
 )
 {
     rigidBody& b = bodies_[bi];
@@ -724,8 +736,7 @@ void Foam::rigidBodies::predictBody
     // The viscous force of the step's start; where its drag would change
     // the body's velocity by more than stiffDrag of itself in a step, with
     // the body's own velocity implicit in it
-    vector drag;
-    scalar dragMoment;
+    vector drag, dragMoment;
     viscousForce(bi, rho, drag, dragMoment);
     const vector Fa(b.mass()*picin_.g() + Fext + b.viscousForce());
     vector dV(Zero);
@@ -737,19 +748,29 @@ void Foam::rigidBodies::predictBody
     }
     dV = b.constrain(dV);
     Vstar = b.constrain(b.velocity() + dV);
-    scalar dOmega = 0;
-    if (b.pitchFree())
+
+    // The rotation: the external and viscous moments and the gyroscopic
+    // one, -omega ^ (I omega), explicit (zero in 2D)
+    vector dOmega(Zero);
+    if (b.rotates())
     {
-        const scalar I = b.momentOfInertia();
-        if (dt*dragMoment <= stiffDrag*I) dragMoment = 0;
-        dOmega =
-            dt*(b.externalMoment() + b.viscousMoment())/(I + dt*dragMoment);
+        const tensor I(b.inertia());
+        const vector& w = b.angularVelocity();
+        for (direction a = 0; a < 3; ++a)
+        {
+            if (dt*dragMoment[a] <= stiffDrag*I(a, a)) dragMoment[a] = 0;
+        }
+        const vector Ma
+        (
+            b.externalMoment() + b.viscousMoment() - (w ^ (I & w))
+        );
+        dOmega = b.angularResponse(dt*Ma, dt*dragMoment);
     }
-    omegaStar = b.pitchFree() ? b.angularVelocity() + dOmega : 0;
+    omegaStar = b.constrainRotation(b.angularVelocity() + dOmega);
     b.setViscousForce
     (
         b.viscousForce() - b.constrain(cmptMultiply(drag, dV)),
-        b.viscousMoment() - dragMoment*dOmega
+        b.viscousMoment() - cmptMultiply(dragMoment, dOmega)
     );
 }
 
@@ -760,7 +781,7 @@ void Foam::rigidBodies::predict
     const scalar rho,
     const scalar dt,
     List<vector>& Vstar,
-    List<scalar>& omegaStar
+    List<vector>& omegaStar
 )
 {
     solidGeometry& solids = picin_.solids();
@@ -772,7 +793,8 @@ void Foam::rigidBodies::predict
         solids.resetVelocity(b.shape(), Vstar[bi], omegaStar[bi], b.centre());
         for (direction d = 0; d < 3; ++d)
         {
-            if (grid.solved(d) || b.pitchFree()) buildJ(bi, d, liquid, rho);
+            if (grid.solved(d)) buildJ(bi, d, liquid, rho);
+            if (b.rotationFree(d)) buildJ(bi, 3 + d, liquid, rho);
         }
     }
 }
@@ -792,9 +814,22 @@ void Foam::rigidBodies::solveRest
     fvScalarMatrix pEqn(p, p.dimensions()/dimArea);
     scalarField& source = pEqn.source();
     projection.liquidSource(U, surface, rho, dt, source);
-    for (const label j : dofs_)
+
+    // M^-1 Fc over the free directions (the mass matrix is block
+    // diagonal per body: mass, inertia)
+    const label nDof = dofs_.size();
+    scalarSquareMatrix M(nDof, Zero);
+    List<scalar> MinvFc(nDof);
+    forAll(dofs_, k)
     {
-        const scalar s = rho*Fc_[j]/dofMass(j);
+        forAll(dofs_, l) M(k, l) = dofMass(dofs_[k], dofs_[l]);
+        MinvFc[k] = Fc_[dofs_[k]];
+    }
+    if (nDof) LUsolve(M, MinvFc);
+    forAll(dofs_, k)
+    {
+        const label j = dofs_[k];
+        const scalar s = rho*MinvFc[k];
         forAll(Jcell_[j], i)
         {
             source[grid.cellLabel(Jcell_[j][i])] -= s*Jvalue_[j][i];
@@ -850,10 +885,11 @@ void Foam::rigidBodies::woodbury
     forAll(dofs_, k)
     {
         const label j = dofs_[k];
-        S(k, k) = dofMass(j)/(rho*vol);
         forAll(dofs_, l)
         {
-            S(k, l) += dotJ(j, Y_[l].primitiveField());
+            S(k, l) =
+                dofMass(j, dofs_[l])/(rho*vol)
+              + dotJ(j, Y_[l].primitiveField());
         }
         w[k] = dotJ(j, p.primitiveField());
     }
@@ -871,33 +907,25 @@ void Foam::rigidBodies::correctBodies
 (
     const volScalarField& p,
     const List<vector>& Vstar,
-    const List<scalar>& omegaStar,
+    const List<vector>& omegaStar,
     const scalar dt
 )
 {
     solidGeometry& solids = picin_.solids();
     const uniformGrid& grid = picin_.grid();
-    const label e = grid.emptyDir();
     forAll(bodies_, bi)
     {
         rigidBody& b = bodies_[bi];
-        vector F(Zero);
+        vector F(Zero), moment(Zero);
         for (direction d = 0; d < 3; ++d)
         {
-            if (grid.solved(d)) F[d] = dofForce(3*bi + d, p);
+            if (grid.solved(d)) F[d] = dofForce(nSlot*bi + d, p);
+            if (b.rotationFree(d)) moment[d] = dofForce(nSlot*bi + 3 + d, p);
         }
         b.setFluidForce(F);
         b.setNewVelocity(b.constrain(Vstar[bi] + dt*F/b.mass()));
-        scalar moment = 0;
-        if (b.pitchFree())
-        {
-            moment = dofForce(3*bi + e, p);
-            b.setNewAngularVelocity
-            (
-                omegaStar[bi] + dt*moment/b.momentOfInertia()
-            );
-        }
         b.setFluidMoment(moment);
+        b.setNewAngularVelocity(omegaStar[bi] + b.angularResponse(dt*moment));
         solids.resetVelocity
         (
             b.shape(),
@@ -935,7 +963,7 @@ void Foam::rigidBodies::project
     // The bodies' velocities after gravity and the external forces and
     // moments, on the faces they close; their J and Fc
     List<vector> Vstar(bodies_.size());
-    List<scalar> omegaStar(bodies_.size());
+    List<vector> omegaStar(bodies_.size());
     predict(surface.liquid(), rho, dt, Vstar, omegaStar);
 
     // L p0 = -(rho/dt) div(u*, V*) - rho J M^-1 Fc; L Y_k = J_k

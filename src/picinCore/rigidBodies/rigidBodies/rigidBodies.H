@@ -76,16 +76,18 @@ Description
     bisection to contactBisections halvings of the step's motion), so a
     body on a flat solid bed stops falling and still slides.
 
-    Rigid-body algebra: three free directions at most per body, 2D surge,
-    heave and pitch about the centre of mass, 3D surge, sway and heave (3D
-    bodies do not turn: see rigidBody.H), with OpenFOAM's vector and
-    scalarSquareMatrix (no Eigen needed for a diagonal mass matrix at the
-    centre of mass: translation and rotation do not couple there). For
-    pitch J carries the rotation's velocity at each closed face's centre,
-    (-r_b, r_a) with r from the centre of mass, so the pressure enters the
-    moment as Vol J p (the same J in the divergence and the moment keeps
-    the system symmetric); the shape turns by its pitch rate times the
-    step (solidShape::setRotation).
+    Rigid-body algebra: 2D surge, heave and pitch about the centre of
+    mass, 3D six degrees of freedom (surge, sway, heave, roll, pitch, yaw:
+    see rigidBody.H), each free or held, with OpenFOAM's vector, tensor and
+    scalarSquareMatrix (no Eigen needed: at the centre of mass translation
+    and rotation do not couple, so the mass matrix is the mass on the
+    translations and the inertia tensor's free block on the rotations, at
+    most 3 x 3 per body). For the rotation about axis a, J carries the
+    rotation's velocity at each closed face's centre, e_a ^ r with r from
+    the centre of mass, so the pressure enters the moment as Vol J p (the
+    same J in the divergence and the moment keeps the system symmetric);
+    the shape turns by the step's rotation (solidShape::setRotation in 2D,
+    setOrientation in 3D).
 
     The fluid in and at the body: the faces the body closes carry its
     velocity (solidGeometry::resetVelocity) in the projection and in
@@ -173,9 +175,9 @@ class rigidBodies
 
         PtrList<rigidBody> bodies_;
 
-        //- Per body and solved direction (index body*3 + d; pitch in the
-        //  empty direction's slot): J's cells (structured), values, and
-        //  the hydrostatic sub-cell force (moment for pitch)
+        //- Per body six slots (index body*6 + k: translation along x, y,
+        //  z, rotation about x, y, z): J's cells (structured), values, and
+        //  the hydrostatic sub-cell force (moment for rotation)
         List<DynamicList<label>> Jcell_;
         List<DynamicList<scalar>> Jvalue_;
         scalarField Fc_;
@@ -184,7 +186,7 @@ class rigidBodies
         //  transfer (keepParticleWeights; empty for an inviscid liquid)
         FixedList<scalarField, 3> particleWeight_;
 
-        //- The free directions (body*3 + d), in order
+        //- The free directions (body*6 + k), in order
         labelList dofs_;
 
         //- L^-1 J_k per free direction
@@ -208,20 +210,24 @@ class rigidBodies
             const Visit& visit
         ) const;
 
-        //- The J of body bi over the liquid cells, and its Fc, for the
-        //  translation along slot, or for pitch when slot is the empty
-        //  direction
+        //- The J of body bi over the liquid cells, and its Fc, for slot
+        //  k: the translation along k < 3, the rotation about k - 3
         void buildJ
         (
             const label bi,
-            const direction slot,
+            const label slot,
             const List<bool>& liquid,
             const scalar rho
         );
 
-        //- The velocity of pitch at r from the centre of mass, its
-        //  component along solved direction d (2D: a towards b)
-        scalar pitchLever(const direction d, const vector& r) const;
+        //- The velocity at r from the centre of mass of a unit rotation
+        //  about axis a, its component along direction d: (e_a ^ r)_d
+        static scalar rotationLever
+        (
+            const direction a,
+            const direction d,
+            const vector& r
+        );
 
         //- Per unit particle weight and viscosity, the viscous term's flux
         //  from the face c of direction d that a body closes into its
@@ -234,7 +240,7 @@ class rigidBodies
             scalar& coeff
         ) const;
 
-        //- The viscous force and (pitch) moment of the liquid on body bi
+        //- The viscous force and moment of the liquid on body bi
         //  over the step's viscous term: per face the body closes, the
         //  flux nu (u_f - u_b)/h_e^2 that faceVelocity::diffuse takes from
         //  it into each open neighbour f, times the neighbour's liquid
@@ -243,23 +249,24 @@ class rigidBodies
         //  proportion), with the velocities of the step's start (uOld:
         //  those of the explicit term); kept in the body. With it the
         //  drag per unit velocity of the body along each direction (drag)
-        //  and per unit pitch rate (dragMoment)
+        //  and per unit angular velocity about each axis (dragMoment)
         void viscousForce
         (
             const label bi,
             const scalar rho,
             vector& drag,
-            scalar& dragMoment
+            vector& dragMoment
         );
 
         //- Keep body bi out of the fixed solids and the mesh's holes: the
-        //  motion of the step from (X0, angle0), one direction at a time,
-        //  stopped where it would enter them
+        //  motion of the step from (X0, angle0, Q0), one direction at a
+        //  time and the rotation last, stopped where it would enter them
         void contact
         (
             const label bi,
             const vector& X0,
-            const scalar angle0
+            const scalar angle0,
+            const tensor& Q0
         );
 
         //- The hold of body bi (a hook's static friction): the force
@@ -278,24 +285,26 @@ class rigidBodies
             const scalar dt
         );
 
-        //- The mass of free direction j: the body's mass, or its moment
-        //  of inertia for pitch
-        scalar dofMass(const label j) const;
+        //- The mass matrix between slots j and l: the body's mass on the
+        //  translations' diagonal, its inertia tensor (now) between
+        //  rotations, zero between bodies and between translation and
+        //  rotation (about the centre of mass they do not couple)
+        scalar dofMass(const label j, const label l) const;
 
-        //- The fluid force (moment for pitch) of p along direction j,
+        //- The fluid force (moment for rotation) of p along slot j,
         //  Vol J_j p + Fc_j
         scalar dofForce(const label j, const volScalarField& p) const;
 
-        //- Body bi's velocity and pitch rate after gravity, the external
-        //  forces and moments (the hooks' of the step) and the viscous
-        //  force
+        //- Body bi's velocity and angular velocity after gravity, the
+        //  external forces and moments (the hooks' of the step), the
+        //  viscous force and the gyroscopic moment
         void predictBody
         (
             const label bi,
             const scalar rho,
             const scalar dt,
             vector& Vstar,
-            scalar& omegaStar
+            vector& omegaStar
         );
 
         //- The bodies' velocities after gravity and the external forces
@@ -307,7 +316,7 @@ class rigidBodies
             const scalar rho,
             const scalar dt,
             List<vector>& Vstar,
-            List<scalar>& omegaStar
+            List<vector>& omegaStar
         );
 
         //- L p0 = -(rho/dt) div(u*, V*) - rho J M^-1 Fc into p
@@ -345,7 +354,7 @@ class rigidBodies
         (
             const volScalarField& p,
             const List<vector>& Vstar,
-            const List<scalar>& omegaStar,
+            const List<vector>& omegaStar,
             const scalar dt
         );
 

@@ -18,8 +18,8 @@ Description
     the force applied so far (weight, the body's constant force, the fluid
     force of the last step, pressure and viscous, and the forces registered
     before it), and for
-    its moment about the centre of mass (pitch, about the empty direction;
-    zero unless the hook defines it) given the moment applied so far.
+    its moment about the centre of mass (a vector; zero unless the hook
+    defines it) given the moment applied so far.
 
     A hook may also hold the body at rest along a direction up to a force
     limit (static friction, a brake): holdingLimit(). The holding force is
@@ -73,19 +73,20 @@ public:
             const scalar dt
         ) const = 0;
 
-        //- The moment (N m) about the centre of mass, about the empty
-        //  direction (2D pitch, from the first section axis towards the
-        //  second), on body b over the step of length dt, given the moment
-        //  applied to it so far (the body's constant moment, the fluid
-        //  moment of the last step and the hooks' before it)
-        virtual scalar moment
+        //- The moment (N m, a vector: world components, right-handed)
+        //  about the centre of mass on body b over the step of length dt,
+        //  given the moment applied to it so far (the body's constant
+        //  moment, the fluid moment of the last step and the hooks' before
+        //  it); only its components about the body's free rotations act
+        //  (2D: along the empty direction)
+        virtual vector moment
         (
             const rigidBody& b,
-            const scalar applied,
+            const vector& applied,
             const scalar dt
         ) const
         {
-            return 0;
+            return Zero;
         }
 
         //- The largest force (N) this hook applies along the unit

@@ -382,19 +382,12 @@ Foam::vector Foam::solidGeometry::rigidVelocity
     {
         return Zero;
     }
-    vector U(movingU_[i]);
-    const scalar omega = movingOmega_[i];
-    if (omega != 0)
+    const vector& omega = movingOmega_[i];
+    if (omega == vector::zero)
     {
-        // The section axes a < b of the 2D plane: omega turns a towards b
-        const label e = grid_.emptyDir();
-        const label a = (e == 0 ? 1 : 0);
-        const label b = (e == 2 ? 1 : 2);
-        const vector r(x - movingCentre_[i]);
-        U[a] -= omega*r[b];
-        U[b] += omega*r[a];
+        return movingU_[i];
     }
-    return U;
+    return movingU_[i] + (omega ^ (x - movingCentre_[i]));
 }
 
 
@@ -459,7 +452,7 @@ void Foam::solidGeometry::attach(const solidShape& s)
 {
     moving_.append(&s);
     movingU_.append(Zero);
-    movingOmega_.append(0);
+    movingOmega_.append(Zero);
     movingCentre_.append(Zero);
     movingCount_.append(0);
     movingPush_.append(Zero);
@@ -490,7 +483,7 @@ void Foam::solidGeometry::setVelocity
 (
     const solidShape& s,
     const vector& U,
-    const scalar omega,
+    const vector& omega,
     const point& centre
 )
 {
@@ -585,7 +578,7 @@ void Foam::solidGeometry::resetVelocity
 (
     const solidShape& s,
     const vector& U,
-    const scalar omega,
+    const vector& omega,
     const point& centre
 )
 {
@@ -600,7 +593,7 @@ void Foam::solidGeometry::resetVelocity
         {
             if (own[idx] != id) continue;
             us[idx] =
-                omega == 0
+                omega == vector::zero
               ? U[d]
               : rigidVelocity(id, faceBox(d, grid_.faceIJK(d, idx)).centre())[d];
         }

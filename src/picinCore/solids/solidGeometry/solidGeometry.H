@@ -32,7 +32,7 @@ Description
     open (open faces), as the start time's U gives them (see
     boundaryConditions.H). The fixed geometry is cut once; the moving solids cut into a copy of it
     every step, over their bounding box only. A moving solid translates
-    and, in 2D, turns about the empty direction (setVelocity): the closed
+    and turns about a centre (setVelocity): the closed
     faces carry its velocity at their centres. With trackOwners() (the
     rigid bodies) each face also keeps which moving solid closes it. A face between a cell and a
     wholly solid cell is closed. A case without solids in constant/solids
@@ -82,11 +82,11 @@ class solidGeometry
         PtrList<solidShape> fixed_;
 
         //- Moving solids (owned by the models that attach them), their
-        //  translation velocities and, in 2D, their angular velocities
-        //  about the empty direction through a centre
+        //  translation velocities and their angular velocities (vectors,
+        //  right-handed; in 2D along the empty direction) about a centre
         DynamicList<const solidShape*> moving_;
         DynamicList<vector> movingU_;
-        DynamicList<scalar> movingOmega_;
+        DynamicList<vector> movingOmega_;
         DynamicList<point> movingCentre_;
 
         //- Particles each moving solid moved out in the last keepOut
@@ -243,14 +243,13 @@ public:
             void detach(const solidShape& s);
 
             //- Velocity of an attached solid this step: translation U
-            //  and, in 2D, rotation omega about the empty direction
-            //  through centre (from the first section axis towards the
-            //  second)
+            //  and rotation omega (angular velocity vector, right-handed)
+            //  about centre: U + omega ^ (x - centre) at x
             void setVelocity
             (
                 const solidShape& s,
                 const vector& U,
-                const scalar omega = 0,
+                const vector& omega = Zero,
                 const point& centre = point::zero
             );
 
@@ -280,7 +279,7 @@ public:
             (
                 const solidShape& s,
                 const vector& U,
-                const scalar omega = 0,
+                const vector& omega = Zero,
                 const point& centre = point::zero
             );
 

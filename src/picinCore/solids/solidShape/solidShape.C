@@ -90,6 +90,25 @@ void Foam::solidShape::setRotation(const scalar angle, const point&)
 }
 
 
+void Foam::solidShape::setOrientation(const tensor& R, const point& pivot)
+{
+    const label e = grid_.emptyDir();
+    if (e >= 0 && canRotate())
+    {
+        // 2D: R turns the section axes a towards b by the angle
+        label a, b;
+        planeAxes(e, a, b);
+        setRotation(atan2(R(b, a), R(a, a)), pivot);
+    }
+    else if (mag(R - tensor::I) > 0)
+    {
+        FatalErrorInFunction
+            << "solid " << name_ << " of type " << type() << " cannot turn"
+            << " in 3D (a triSurface can)" << exit(FatalError);
+    }
+}
+
+
 Foam::boundBox Foam::solidShape::bounds() const
 {
     boundBox bb(localBounds());

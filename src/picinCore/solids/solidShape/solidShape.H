@@ -30,7 +30,10 @@ Description
     the exact fractions stay exact when it moves. Shapes whose section is a
     planar region (polygon, triSurface in 2D) also rotate about the
     extrusion axis (setRotation, for the rigid bodies' pitch): the section
-    is rebuilt from its reference outline, so its fractions stay exact.
+    is rebuilt from its reference outline, so its fractions stay exact. In
+    3D a triSurface turns by any rotation (setOrientation, for the rigid
+    bodies' roll, pitch and yaw): its sampled fractions are taken at the
+    sample points turned back into the surface's reference frame.
 
     Shapes (type):
     \table
@@ -53,6 +56,7 @@ SourceFiles
 #include "boundBox.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
+#include "tensor.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -163,6 +167,14 @@ public:
         //  first section axis towards the second; FatalError for a shape
         //  that cannot rotate
         virtual void setRotation(const scalar angle, const point& pivot);
+
+        //- Turn the reference geometry by the rotation tensor R about
+        //  pivot (reference coordinates): a point x of the shape as given
+        //  goes to pivot + (R & (x - pivot)), then the placement's offset.
+        //  3D shapes that turn override it (triSurface); the default
+        //  takes a rotation about the extrusion axis of a 2D grid to
+        //  setRotation and refuses any other (FatalError)
+        virtual void setOrientation(const tensor& R, const point& pivot);
 
         //- A box holding the solid (may reach beyond the grid)
         boundBox bounds() const;

@@ -102,7 +102,8 @@ public:
 
         const planarRegion& region() const { return region_; }
 
-        virtual bool canRotate() const { return true; }
+        //- In 2D: about the extrusion axis (a 3D polygon does not turn)
+        virtual bool canRotate() const { return grid_.nDim() == 2; }
 
         //- The section rotated by angle about pivot from its reference
         //  outline

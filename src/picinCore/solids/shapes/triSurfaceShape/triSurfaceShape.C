@@ -198,7 +198,7 @@ Foam::scalar Foam::solidShapes::triSurfaceShape::sampledFraction
             for (label i = 0; i < n.x(); ++i)
             {
                 const vector f((i + 0.5)/n.x(), (j + 0.5)/n.y(), (k + 0.5)/n.z());
-                samples[s++] = bb.min() + cmptMultiply(f, span);
+                samples[s++] = toReference(bb.min() + cmptMultiply(f, span));
             }
         }
     }
@@ -206,6 +206,60 @@ Foam::scalar Foam::solidShapes::triSurfaceShape::sampledFraction
     label nIn = 0;
     for (const bool b : in) if (b) ++nIn;
     return scalar(nIn)/samples.size();
+}
+
+
+void Foam::solidShapes::triSurfaceShape::build
+(
+    autoPtr<triSurface>& surf,
+    const dictionary& dict,
+    const string& file
+)
+{
+    if (resolution_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "solid " << name_ << ": resolution " << resolution_
+            << " must be at least 1" << exit(FatalIOError);
+    }
+    if (surf->empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "solid " << name_ << ": the surface " << file
+            << " has no triangles" << exit(FatalIOError);
+    }
+    checkClosed(surf(), dict);
+    bb_ = boundBox(surf->localPoints());
+    bbTurned_ = bb_;
+
+    if (grid_.nDim() == 2)
+    {
+        setAxis(grid_.emptyDir());
+        const scalar z0 =
+            grid_.localOrigin()[axis_] + 0.5*grid_.spacing()[axis_];
+        const List<List<vector2D>> loops(slice(surf(), z0, dict));
+        if (loops.empty())
+        {
+            FatalIOErrorInFunction(dict)
+                << "solid " << name_ << ": the surface " << file
+                << " does not reach the mid-plane "
+                << vector::componentNames[axis_] << " = " << z0
+                << " of this 2D mesh (its bounds " << bb_ << ")" << nl
+                << "    Extrude the section across the mesh's thickness"
+                << exit(FatalIOError);
+        }
+        region_ = planarRegion(loops);
+        checkRegion(dict);
+        Info<< "solid " << name_ << ": section of " << file << " has "
+            << loops.size() << " outline(s), area " << region_.area() << endl;
+    }
+    else
+    {
+        // Normals out of the solid: the inside test counts on them
+        orientedSurface::orient(surf(), bb_.max() + bb_.span(), true);
+        surface_ = std::move(surf);
+        search_.reset(new triSurfaceSearch(surface_()));
+    }
 }
 
 
@@ -219,7 +273,10 @@ Foam::solidShapes::triSurfaceShape::triSurfaceShape
 )
 :
     planarSolid(name, grid),
-    resolution_(dict.getOrDefault<label>("resolution", 8))
+    resolution_(dict.getOrDefault<label>("resolution", 8)),
+    R_(tensor::I),
+    pivot_(Zero),
+    turned_(false)
 {
     fileName file(dict.get<fileName>("file"));
     file.expand();
@@ -235,50 +292,27 @@ Foam::solidShapes::triSurfaceShape::triSurfaceShape
             << "    Put the surface in constant/triSurface, or give an"
             << " absolute path" << exit(FatalIOError);
     }
-    if (resolution_ < 1)
-    {
-        FatalIOErrorInFunction(dict)
-            << "solid " << name << ": resolution " << resolution_
-            << " must be at least 1" << exit(FatalIOError);
-    }
-
     autoPtr<triSurface> surf(new triSurface(file));
-    if (surf->empty())
-    {
-        FatalIOErrorInFunction(dict)
-            << "solid " << name << ": the surface " << file
-            << " has no triangles" << exit(FatalIOError);
-    }
-    checkClosed(surf(), dict);
-    bb_ = boundBox(surf->localPoints());
+    build(surf, dict, file.name());
+}
 
-    if (grid_.nDim() == 2)
-    {
-        setAxis(grid_.emptyDir());
-        const scalar z0 =
-            grid_.localOrigin()[axis_] + 0.5*grid_.spacing()[axis_];
-        const List<List<vector2D>> loops(slice(surf(), z0, dict));
-        if (loops.empty())
-        {
-            FatalIOErrorInFunction(dict)
-                << "solid " << name << ": the surface " << file
-                << " does not reach the mid-plane " << vector::componentNames[axis_]
-                << " = " << z0 << " of this 2D mesh (its bounds " << bb_
-                << ")" << nl << "    Extrude the section across the mesh's"
-                << " thickness" << exit(FatalIOError);
-        }
-        region_ = planarRegion(loops);
-        checkRegion(dict);
-        Info<< "solid " << name << ": section of " << file.name() << " has "
-            << loops.size() << " outline(s), area " << region_.area() << endl;
-    }
-    else
-    {
-        // Normals out of the solid: the inside test counts on them
-        orientedSurface::orient(surf(), bb_.max() + bb_.span(), true);
-        surface_ = std::move(surf);
-        search_.reset(new triSurfaceSearch(surface_()));
-    }
+
+Foam::solidShapes::triSurfaceShape::triSurfaceShape
+(
+    const word& name,
+    const triSurface& surf,
+    const dictionary& dict,
+    const uniformGrid& grid
+)
+:
+    planarSolid(name, grid),
+    resolution_(dict.getOrDefault<label>("resolution", 8)),
+    R_(tensor::I),
+    pivot_(Zero),
+    turned_(false)
+{
+    autoPtr<triSurface> s(new triSurface(surf));
+    build(s, dict, string("the surface of " + name));
 }
 
 
@@ -286,7 +320,7 @@ Foam::solidShapes::triSurfaceShape::triSurfaceShape
 
 Foam::boundBox Foam::solidShapes::triSurfaceShape::localBounds() const
 {
-    return grid_.nDim() == 2 ? planarSolid::localBounds() : bb_;
+    return grid_.nDim() == 2 ? planarSolid::localBounds() : bbTurned_;
 }
 
 
@@ -299,9 +333,9 @@ Foam::scalar Foam::solidShapes::triSurfaceShape::localSolidFraction
     {
         return planarSolid::localSolidFraction(cell);
     }
-    if (!cell.overlaps(bb_)) return 0;
+    if (!cell.overlaps(bbTurned_)) return 0;
     // nearest() searches within half the span: the cell's half diagonal
-    const point c(cell.centre());
+    const point c(toReference(cell.centre()));
     const pointIndexHit hit(search_->nearest(c, cell.span()));
     if (!hit.hit())
     {
@@ -322,8 +356,8 @@ Foam::scalar Foam::solidShapes::triSurfaceShape::localFaceSolidFraction
     {
         return planarSolid::localFaceSolidFraction(d, face);
     }
-    if (!face.overlaps(bb_)) return 0;
-    const point c(face.centre());
+    if (!face.overlaps(bbTurned_)) return 0;
+    const point c(toReference(face.centre()));
     const pointIndexHit hit(search_->nearest(c, face.span()));
     if (!hit.hit())
     {
@@ -343,9 +377,14 @@ Foam::scalar Foam::solidShapes::triSurfaceShape::localDistance
     {
         return planarSolid::localDistance(p, n);
     }
-    const pointIndexHit hit(search_->nearest(p, vector::one*bb_.mag()));
-    const bool in = search_->calcInside(pointField(1, p))[0];
-    const vector d(p - hit.hitPoint());
+    const point q(toReference(p));
+    // Within the distance to the bounds' centre and their diagonal (the
+    // search radius is half the span's length): the
+    // nearest point of the surface is within that of any point
+    const scalar reach = mag(q - bb_.centre()) + bb_.mag();
+    const pointIndexHit hit(search_->nearest(q, 2*reach*vector::one));
+    const bool in = search_->calcInside(pointField(1, q))[0];
+    const vector d(q - hit.hitPoint());
     const scalar dist = mag(d);
     if (dist > VSMALL)
     {
@@ -355,7 +394,38 @@ Foam::scalar Foam::solidShapes::triSurfaceShape::localDistance
     {
         n = surface_->faceNormals()[hit.index()];
     }
+    if (turned_) n = R_ & n;
     return in ? -dist : dist;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::solidShapes::triSurfaceShape::setOrientation
+(
+    const tensor& R,
+    const point& pivot
+)
+{
+    if (grid_.nDim() == 2)
+    {
+        planarSolid::setOrientation(R, pivot);
+        return;
+    }
+    if (R == R_ && pivot == pivot_)
+    {
+        return;   // placed every step: the bounds only when it turns
+    }
+    R_ = R;
+    pivot_ = pivot;
+    turned_ = mag(R - tensor::I) > 0;
+    // The bounds of the turned surface: its points turned
+    const pointField& pts = surface_->localPoints();
+    bbTurned_ = boundBox::invertedBox;
+    for (const point& x : pts)
+    {
+        bbTurned_.add(pivot + (R & (x - pivot)));
+    }
 }
 
 

@@ -25,6 +25,10 @@ Description
 
     The surface must be closed: every edge shared by two triangles.
 
+    In 3D the surface turns as a whole (setOrientation, a moving body's
+    roll, pitch and yaw): the queries turn their points back into the frame
+    of the surface as given, so the search structure is built once.
+
 Usage
     \table
         Property   | Description                          | Required | Default
@@ -78,8 +82,32 @@ class triSurfaceShape
         //- Samples per direction per cut cell (3D)
         label resolution_;
 
+        //- 3D: the rotation about pivot_ that turns the surface as given
+        //  into its current orientation (setOrientation), whether it is
+        //  other than the identity, and the bounds of the turned surface
+        tensor R_;
+        point pivot_;
+        bool turned_;
+        boundBox bbTurned_;
+
 
     // Private Member Functions
+
+        //- The shape of surf (2D: its section; 3D: the surface and its
+        //  search structure), checked; file names it in messages
+        void build
+        (
+            autoPtr<triSurface>& surf,
+            const dictionary& dict,
+            const string& file
+        );
+
+        //- A point of the turned surface (reference coordinates) in the
+        //  frame of the surface as given
+        point toReference(const point& p) const
+        {
+            return turned_ ? pivot_ + ((p - pivot_) & R_) : p;
+        }
 
         //- FatalIOError naming dict unless every edge has two triangles
         void checkClosed(const triSurface& surf, const dictionary& dict) const;
@@ -119,9 +147,19 @@ public:
 
     // Constructors
 
+        //- From the dictionary: the surface of entry file
         triSurfaceShape
         (
             const word& name,
+            const dictionary& dict,
+            const uniformGrid& grid
+        );
+
+        //- From a surface in memory (dict for resolution and messages)
+        triSurfaceShape
+        (
+            const word& name,
+            const triSurface& surf,
             const dictionary& dict,
             const uniformGrid& grid
         );
@@ -137,6 +175,13 @@ public:
         {
             return wordList({"file", "resolution"});
         }
+
+        //- 2D about the extrusion axis, 3D any rotation
+        virtual bool canRotate() const { return true; }
+
+        //- 3D: turn the surface (the sampled fractions are those of the
+        //  sample points turned back); 2D: about the extrusion axis
+        virtual void setOrientation(const tensor& R, const point& pivot);
 };
 
 

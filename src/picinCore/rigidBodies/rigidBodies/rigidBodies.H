@@ -127,13 +127,16 @@ Description
     left 0.029 of its net weight's impulse unbalanced between box and
     liquid, with it 0.002.
 
-    Output: the state (displacement, velocity, angle, angular velocity,
-    centre of mass, fluid force and moment)
+    Output: the state (displacement, velocity, angle or orientation,
+    angular velocity, centre of mass, fluid force and moment)
     with every write time in <time>/uniform/bodies, read back on restart;
     postProcessing/<body>/<startTime>/body.dat every step: time, centre of
     mass, angle, velocity, fluid (pressure) force, external force, angular
     velocity, fluid moment, external moment, viscous force, viscous
-    moment.
+    moment (the scalar angle, angular velocity and moments about the pitch
+    axis: 2D the body's pitch), then the angular velocity, the fluid,
+    external and viscous moments as world vectors and the rotation vector
+    of the orientation (degrees).
 
 SourceFiles
     rigidBodies.C

@@ -269,13 +269,24 @@ void Foam::rigidBody::readRotation
     else
     {
         refuse("orientation", "in 2D give angle, the pitch in degrees");
-        angle_ = degToRad(dict.getOrDefault<scalar>("angle", 0));
-        Q_ = rotation(pitchAxis_, angle_);
-        omega_ = dict.getOrDefault<scalar>("angularVelocity", 0)*pitchAxis_;
-        constantMoment_ = dict.getOrDefault<scalar>("moment", 0)*pitchAxis_;
+        readPitch(dict, "moment", constantMoment_);
     }
     omega_ = constrainRotation(omega_);
     omegaNew_ = omega_;
+}
+
+
+void Foam::rigidBody::readPitch
+(
+    const dictionary& d,
+    const word& momentKey,
+    vector& moment
+)
+{
+    angle_ = degToRad(d.getOrDefault<scalar>("angle", 0));
+    Q_ = rotation(pitchAxis_, angle_);
+    omega_ = d.getOrDefault<scalar>("angularVelocity", 0)*pitchAxis_;
+    moment = d.getOrDefault<scalar>(momentKey, 0)*pitchAxis_;
 }
 
 
@@ -907,10 +918,7 @@ void Foam::rigidBody::readState(const dictionary& dict)
     }
     else
     {
-        angle_ = degToRad(d.getOrDefault<scalar>("angle", 0));
-        Q_ = rotation(pitchAxis_, angle_);
-        omega_ = d.getOrDefault<scalar>("angularVelocity", 0)*pitchAxis_;
-        fluidMoment_ = d.getOrDefault<scalar>("fluidMoment", 0)*pitchAxis_;
+        readPitch(d, "fluidMoment", fluidMoment_);
     }
     omega_ = constrainRotation(omega_);
     omegaNew_ = omega_;

@@ -219,6 +219,15 @@ private:
         //  dimension; FatalIOError for the other dimension's
         void readRotation(const dictionary& dict, const uniformGrid& grid);
 
+        //- 2D: the pitch angle (entry angle, degrees), pitch rate
+        //  (angularVelocity) and the moment of entry momentKey from d
+        void readPitch
+        (
+            const dictionary& d,
+            const word& momentKey,
+            vector& moment
+        );
+
         //- The shape of dict
         void readShape(const dictionary& dict, const uniformGrid& grid);
 
@@ -435,7 +444,7 @@ public:
             );
 
             //- The placement a share s of the way from (angle0, Q0) to
-            //  the current orientation, at displacement X
+            //  (angle1, Q1), at displacement X
             void placeBetween
             (
                 const vector& X,

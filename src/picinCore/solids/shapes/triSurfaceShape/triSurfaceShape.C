@@ -209,6 +209,31 @@ Foam::scalar Foam::solidShapes::triSurfaceShape::sampledFraction
 }
 
 
+Foam::fileName Foam::solidShapes::triSurfaceShape::surfaceFile
+(
+    const word& name,
+    const dictionary& dict,
+    const uniformGrid& grid
+)
+{
+    fileName file(dict.get<fileName>("file"));
+    file.expand();
+    if (!file.isAbsolute())
+    {
+        file = grid.mesh().time().constant()/"triSurface"/file;
+    }
+    if (!isFile(file))
+    {
+        FatalIOErrorInFunction(dict)
+            << "solid " << name << ": file " << dict.get<fileName>("file")
+            << " not found (looked for " << file << ")" << nl
+            << "    Put the surface in constant/triSurface, or give an"
+            << " absolute path" << exit(FatalIOError);
+    }
+    return file;
+}
+
+
 void Foam::solidShapes::triSurfaceShape::build
 (
     autoPtr<triSurface>& surf,
@@ -268,8 +293,10 @@ void Foam::solidShapes::triSurfaceShape::build
 Foam::solidShapes::triSurfaceShape::triSurfaceShape
 (
     const word& name,
+    const triSurface& surf,
     const dictionary& dict,
-    const uniformGrid& grid
+    const uniformGrid& grid,
+    const string& description
 )
 :
     planarSolid(name, grid),
@@ -278,23 +305,27 @@ Foam::solidShapes::triSurfaceShape::triSurfaceShape
     pivot_(Zero),
     turned_(false)
 {
-    fileName file(dict.get<fileName>("file"));
-    file.expand();
-    if (!file.isAbsolute())
-    {
-        file = grid_.mesh().time().constant()/"triSurface"/file;
-    }
-    if (!isFile(file))
-    {
-        FatalIOErrorInFunction(dict)
-            << "solid " << name << ": file " << dict.get<fileName>("file")
-            << " not found (looked for " << file << ")" << nl
-            << "    Put the surface in constant/triSurface, or give an"
-            << " absolute path" << exit(FatalIOError);
-    }
-    autoPtr<triSurface> surf(new triSurface(file));
-    build(surf, dict, file.name());
+    autoPtr<triSurface> s(new triSurface(surf));
+    build(s, dict, description);
 }
+
+
+Foam::solidShapes::triSurfaceShape::triSurfaceShape
+(
+    const word& name,
+    const dictionary& dict,
+    const uniformGrid& grid
+)
+:
+    triSurfaceShape
+    (
+        name,
+        triSurface(surfaceFile(name, dict, grid)),
+        dict,
+        grid,
+        surfaceFile(name, dict, grid).name()
+    )
+{}
 
 
 Foam::solidShapes::triSurfaceShape::triSurfaceShape
@@ -305,15 +336,8 @@ Foam::solidShapes::triSurfaceShape::triSurfaceShape
     const uniformGrid& grid
 )
 :
-    planarSolid(name, grid),
-    resolution_(dict.getOrDefault<label>("resolution", 8)),
-    R_(tensor::I),
-    pivot_(Zero),
-    turned_(false)
-{
-    autoPtr<triSurface> s(new triSurface(surf));
-    build(s, dict, string("the surface of " + name));
-}
+    triSurfaceShape(name, surf, dict, grid, "the surface of " + name)
+{}
 
 
 // * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //

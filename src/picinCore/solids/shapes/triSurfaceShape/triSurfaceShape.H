@@ -93,6 +93,15 @@ class triSurfaceShape
 
     // Private Member Functions
 
+        //- The surface file of dict's entry file (constant/triSurface
+        //  unless absolute); FatalIOError naming dict if it is missing
+        static fileName surfaceFile
+        (
+            const word& name,
+            const dictionary& dict,
+            const uniformGrid& grid
+        );
+
         //- The shape of surf (2D: its section; 3D: the surface and its
         //  search structure), checked; file names it in messages
         void build
@@ -137,6 +146,17 @@ protected:
             const boundBox& face
         ) const;
         virtual scalar localDistance(const point& p, vector& n) const;
+
+
+        //- From surf, named in messages by description
+        triSurfaceShape
+        (
+            const word& name,
+            const triSurface& surf,
+            const dictionary& dict,
+            const uniformGrid& grid,
+            const string& description
+        );
 
 
 public:

@@ -19,6 +19,7 @@ Usage
         type     | box                             | yes      |
         min      | lower corner                    | yes      |
         max      | upper corner                    | yes      |
+        resolution | a rigid body's box that turns in 3D: samples per direction per cut cell of its triSurface (rigidBody.H) | no | 8
     \endtable
 
     \verbatim
@@ -94,7 +95,8 @@ public:
 
         virtual wordList keywords() const
         {
-            return wordList({"min", "max"});
+            // resolution: read by the triSurface of a body's turning box
+            return wordList({"min", "max", "resolution"});
         }
 };
 

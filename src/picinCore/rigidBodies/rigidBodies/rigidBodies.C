@@ -806,6 +806,7 @@ void Foam::rigidBodies::solveRest
     faceVelocity& U,
     const freeSurface& surface,
     volScalarField& p,
+    const scalarSquareMatrix& M,
     const scalar rho,
     const scalar dt
 )
@@ -815,17 +816,14 @@ void Foam::rigidBodies::solveRest
     scalarField& source = pEqn.source();
     projection.liquidSource(U, surface, rho, dt, source);
 
-    // M^-1 Fc over the free directions (the mass matrix is block
-    // diagonal per body: mass, inertia)
-    const label nDof = dofs_.size();
-    scalarSquareMatrix M(nDof, Zero);
-    List<scalar> MinvFc(nDof);
-    forAll(dofs_, k)
+    // M^-1 Fc over the free directions
+    List<scalar> MinvFc(dofs_.size());
+    forAll(dofs_, k) MinvFc[k] = Fc_[dofs_[k]];
+    if (dofs_.size())
     {
-        forAll(dofs_, l) M(k, l) = dofMass(dofs_[k], dofs_[l]);
-        MinvFc[k] = Fc_[dofs_[k]];
+        scalarSquareMatrix LU(M);
+        LUsolve(LU, MinvFc);
     }
-    if (nDof) LUsolve(M, MinvFc);
     forAll(dofs_, k)
     {
         const label j = dofs_[k];
@@ -873,6 +871,7 @@ void Foam::rigidBodies::solveResponses
 void Foam::rigidBodies::woodbury
 (
     volScalarField& p,
+    const scalarSquareMatrix& M,
     const scalar rho,
     scalarSquareMatrix& S,
     labelList& pivot
@@ -887,9 +886,7 @@ void Foam::rigidBodies::woodbury
         const label j = dofs_[k];
         forAll(dofs_, l)
         {
-            S(k, l) =
-                dofMass(j, dofs_[l])/(rho*vol)
-              + dotJ(j, Y_[l].primitiveField());
+            S(k, l) = M(k, l)/(rho*vol) + dotJ(j, Y_[l].primitiveField());
         }
         w[k] = dotJ(j, p.primitiveField());
     }
@@ -967,13 +964,20 @@ void Foam::rigidBodies::project
     predict(surface.liquid(), rho, dt, Vstar, omegaStar);
 
     // L p0 = -(rho/dt) div(u*, V*) - rho J M^-1 Fc; L Y_k = J_k
-    solveRest(projection, U, surface, p, rho, dt);
+    // The mass matrix of the free directions: block diagonal per body,
+    // the mass and the inertia's free block
+    scalarSquareMatrix M(dofs_.size(), Zero);
+    forAll(dofs_, k)
+    {
+        forAll(dofs_, l) M(k, l) = dofMass(dofs_[k], dofs_[l]);
+    }
+    solveRest(projection, U, surface, p, M, rho, dt);
     solveResponses(projection, U, surface);
 
     // Woodbury: (M/(rho Vol) + J^T Y) w = J^T p0, p = p0 - Y w
     scalarSquareMatrix S(dofs_.size(), Zero);
     labelList pivot(dofs_.size());
-    woodbury(p, rho, S, pivot);
+    woodbury(p, M, rho, S, pivot);
 
     // The holds (static friction) with the step's own pressure
     forAll(bodies_, bi)

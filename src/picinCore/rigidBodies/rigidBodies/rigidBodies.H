@@ -322,13 +322,15 @@ class rigidBodies
             List<vector>& omegaStar
         );
 
-        //- L p0 = -(rho/dt) div(u*, V*) - rho J M^-1 Fc into p
+        //- L p0 = -(rho/dt) div(u*, V*) - rho J M^-1 Fc into p (M the
+        //  mass matrix of the free directions)
         void solveRest
         (
             pressureProjection& projection,
             faceVelocity& U,
             const freeSurface& surface,
             volScalarField& p,
+            const scalarSquareMatrix& M,
             const scalar rho,
             const scalar dt
         );
@@ -346,6 +348,7 @@ class rigidBodies
         void woodbury
         (
             volScalarField& p,
+            const scalarSquareMatrix& M,
             const scalar rho,
             scalarSquareMatrix& S,
             labelList& pivot

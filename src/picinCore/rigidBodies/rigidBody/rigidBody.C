@@ -283,8 +283,7 @@ void Foam::rigidBody::readPitch
     vector& moment
 )
 {
-    angle_ = degToRad(d.getOrDefault<scalar>("angle", 0));
-    Q_ = rotation(pitchAxis_, angle_);
+    setPitchAngle(degToRad(d.getOrDefault<scalar>("angle", 0)));
     omega_ = d.getOrDefault<scalar>("angularVelocity", 0)*pitchAxis_;
     moment = d.getOrDefault<scalar>(momentKey, 0)*pitchAxis_;
 }
@@ -479,14 +478,8 @@ void Foam::rigidBody::readMass(const dictionary& dict, const uniformGrid& grid)
 void Foam::rigidBody::place()
 {
     shape_->setPlacement(X_);
-    if (!is3D_)
-    {
-        if (shape_->canRotate()) shape_->setRotation(angle_, centre0_);
-    }
-    else if (shape_->canRotate())
-    {
-        shape_->setOrientation(Q_, centre0_);
-    }
+    // 2D the shape takes Q's angle about the empty direction
+    if (shape_->canRotate()) shape_->setOrientation(Q_, centre0_);
 }
 
 
@@ -791,8 +784,7 @@ void Foam::rigidBody::advance(const scalar dt, const uniformGrid& grid)
     }
     else
     {
-        angle_ += dt*pitch(omega_);
-        Q_ = rotation(pitchAxis_, angle_);
+        setPitchAngle(angle_ + dt*pitch(omega_));
     }
 
     // The body stops at the walls of the grid's box
@@ -838,8 +830,7 @@ void Foam::rigidBody::setPlacement
     }
     else
     {
-        angle_ = angle;
-        Q_ = rotation(pitchAxis_, angle_);
+        setPitchAngle(angle);
     }
     place();
 }

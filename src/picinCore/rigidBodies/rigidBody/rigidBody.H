@@ -228,6 +228,13 @@ private:
             vector& moment
         );
 
+        //- 2D: the pitch angle (radians) and the orientation it makes
+        void setPitchAngle(const scalar a)
+        {
+            angle_ = a;
+            Q_ = rotation(pitchAxis_, a);
+        }
+
         //- The shape of dict
         void readShape(const dictionary& dict, const uniformGrid& grid);
 

@@ -102,8 +102,6 @@ def stillWater(a):
     # over the written times
     umax, tmax = 0.0, 0.0
     for tw, tn in case.times(include_zero=False):
-        if tw < a.settle:
-            continue
         U = case.read_field(tn, "U")
         alpha = case.read_field(tn, "alpha.water")
         frac = case.read_field(tn, "fluidFraction")
@@ -113,19 +111,8 @@ def stillWater(a):
             umax, tmax = u, tw
     lim = a.limit * np.sqrt(gmag * h)
     check(a.name + ".rest", umax < lim,
-          "max|U| = %.3g m/s = %.2g sqrt(g h) in the water, at t = %g%s (limit %g sqrt(g h) = %.3g)"
-          % (umax, umax / np.sqrt(gmag * h), tmax,
-             " (from t = %g on)" % a.settle if a.settle > 0 else "", a.limit, lim))
-    if a.settle > 0:
-        early = 0.0
-        for tw, tn in case.times(include_zero=False):
-            if tw < a.settle:
-                U = case.read_field(tn, "U")
-                alpha = case.read_field(tn, "alpha.water")
-                fr = case.read_field(tn, "fluidFraction")
-                early = max(early, np.linalg.norm(U[(alpha > 0.5) & (fr > 0)], axis=1).max())
-        print("INFO: %s before t = %g (the water line's adjustment): max|U| = %.3g m/s = %.2g sqrt(g h)"
-              % (a.name, a.settle, early, early / np.sqrt(gmag * h)))
+          "max|U| = %.3g m/s = %.2g sqrt(g h) in the water, at t = %g (limit %g sqrt(g h) = %.3g)"
+          % (umax, umax / np.sqrt(gmag * h), tmax, a.limit, lim))
     frac = case.read_field(tname, "fluidFraction")
 
     # Pressure in the cut cells under water against hydrostatics
@@ -155,8 +142,7 @@ def stillWater(a):
     gauges = np.loadtxt(os.path.join(case.path, "postProcessing", "gauges", "0",
                                      "surfaceElevation.dat"))
     dz = np.diff(np.unique(np.round(C[:, 1], 9))).min()
-    late = gauges[gauges[:, 0] >= a.settle]
-    worst = np.abs(late[:, 1:]).max(axis=0)
+    worst = np.abs(gauges[:, 1:]).max(axis=0)
     check(a.name + ".gaugeLevel", worst.max() < 0.1 * dz,
           "largest |eta| at the gauges (flat bed, slope, crest) %s m (limit a tenth of a cell, %.3g m)"
           % (" ".join("%.2g" % w for w in worst), 0.1 * dz))
@@ -221,7 +207,6 @@ def main():
     p = sub.add_parser("stillWater"); p.add_argument("name"); p.add_argument("case")
     p.add_argument("--depth", type=float, required=True); p.add_argument("--polygons", required=True)
     p.add_argument("--limit", type=float, default=1e-3)
-    p.add_argument("--settle", type=float, default=0.0)
     p = sub.add_parser("standingWave"); p.add_argument("name"); p.add_argument("case")
     p.add_argument("--depth", type=float, required=True); p.add_argument("--length", type=float, required=True)
     p.add_argument("--cell", type=float, required=True)

@@ -41,6 +41,7 @@ static const scalar deepFraction = 0.25;
 
 
 
+
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
@@ -65,7 +66,10 @@ Foam::freeSurface::freeSurface(const uniformGrid& grid, const dictionary& dict)
     nLiquid_(0),
     nPerCell_(1),
     cellFraction_(nullptr),
-    cellStencil_(gridStencil::cells(grid))
+    cellStencil_(gridStencil::cells(grid)),
+    up_(1),
+    upSign_(1),
+    nSamples_(1)
 {
 
     if (thetaMin_ <= 0 || thetaMin_ > 0.5)
@@ -189,14 +193,115 @@ Foam::label Foam::freeSurface::markNearSolid(const scalarField& cellFraction)
 }
 
 
+void Foam::freeSurface::startProfiles(const scalarField& cellFraction)
+{
+    profileStart_.setSize(nearSolid_.size());
+    profileStart_ = -1;
+    const label nEdge = 2*nSamples_ + 1;
+    label n = 0;
+    forAll(nearSolid_, c)
+    {
+        if (nearSolid_[c] && cellFraction[c] > 0)
+        {
+            profileStart_[c] = nEdge*n++;
+        }
+    }
+    profile_.setSize(nEdge*n);
+    profile_ = 0;
+}
+
+
+void Foam::freeSurface::depositProfile
+(
+    const kernelStencil& k,
+    const point& x,
+    const label own,
+    const scalar w0
+)
+{
+    const scalar hu = grid_.spacing()[up_];
+    const scalar slab = hu/nSamples_;
+    const label nSlab = 2*nSamples_;
+    scalar w[8];
+    const label base = k.cells.weights(x, w);
+    const label* off = k.cells.offsets();
+    scalar lost = 0;
+    auto add = [&](const label t, const scalar wt)
+    {
+        if (profileStart_[t] < 0) return;
+        const scalar above =
+            upSign_*(x[up_] - grid_.cellCentre(grid_.ijk(t))[up_]);
+        const label s =
+            min(nSlab - 1, max(label(0), label(std::floor((above + hu)/slab))));
+        // Slab s ends at edge s + 1 (summed into edges after the pass)
+        profile_[profileStart_[t] + s + 1] += w0*wt;
+    };
+    for (label c = 0; c < k.cells.nCorners(); ++c)
+    {
+        const label idx = base + off[c];
+        if (k.cellLabels[idx] >= 0 && k.fraction[idx] > 0)
+        {
+            add(idx, w[c]);
+        }
+        else
+        {
+            lost += w[c];
+        }
+    }
+    if (lost > 0)
+    {
+        add(own, lost);
+    }
+}
+
+
+Foam::scalar Foam::freeSurface::profileLevelSet
+(
+    const label c,
+    const scalar dep
+) const
+{
+    const scalar hu = grid_.spacing()[up_];
+    const scalar* S = profile_.cdata() + profileStart_[c];
+    const label nSlab = 2*nSamples_;
+    if (dep >= S[nSlab]) return -hu;
+    if (dep <= 0) return hu;
+    label s = 0;
+    while (S[s + 1] <= dep) ++s;
+    if (s + 1 < nSlab && S[s + 1] >= S[nSlab])
+    {
+        // The last slab with fluid, under slabs without (a solid above:
+        // the underside of a body): a deposit a little short of the full
+        // one would put the surface on the fluid's top, against the solid
+        // (a floating box's bottom cells, 0.09 m under water, read the
+        // surface at their centres and the body fell at 0.036 m/s in a
+        // step). The kernel's open-water response to the share of the
+        // deposit is smooth there
+        return levelSet(dep/S[nSlab], hu);
+    }
+    const scalar surface =
+        -hu + (s + (dep - S[s])/(S[s + 1] - S[s]))*hu/nSamples_;
+    return -surface;
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::freeSurface::updateReference(const solidGeometry& solids)
+void Foam::freeSurface::updateReference
+(
+    const solidGeometry& solids,
+    const vector& g,
+    const List<point>& lattice
+)
 {
+    up_ = findMax(cmptMag(g));
+    upSign_ = g[up_] < 0 ? 1 : -1;
     const scalarField& cf = solids.cellFraction();
     if (!markNearSolid(cf))
     {
         reference_.clear();
+        profile_.clear();
+        profileStart_.clear();
         return;
     }
 
@@ -247,6 +352,55 @@ void Foam::freeSurface::updateReference(const solidGeometry& solids)
         }
     }
 
+    // The profiles: the seeding's lattice of particles in the fluid
+    // (lattice: positions in the unit cell, one per particle), deposited.
+    // Its deposit is what the seeded particles give, also when jittered
+    // (the jitter keeps each particle on its side of the kernel's cell
+    // centre lines, where the deposit is linear in the position); the
+    // fine lattice of the reference is a continuum the particles only
+    // approach as they mix: at a tilted box through the water line it
+    // put the surface of a cut cell a quarter of a cell too deep
+    label rows = 1;
+    while (pow(scalar(rows), scalar(grid_.nDim())) < lattice.size() - SMALL)
+    {
+        ++rows;
+    }
+    nSamples_ = rows;
+    startProfiles(cf);
+    const scalar wl = 1.0/lattice.size();
+    DynamicList<point> fluid(lattice.size());
+    forAll(sampled, c)
+    {
+        if (!sampled[c] || cells[c] < 0 || cf[c] <= 0) continue;
+        const point lo(grid_.cellCentre(grid_.ijk(c)) - 0.5*h);
+        fluid.clear();
+        for (const point& l : lattice)
+        {
+            const point x(lo + cmptMultiply(l, h));
+            if (cf[c] >= 1 || !solids.inside(x)) fluid.append(x);
+        }
+        // The lattice points a cut cell keeps after seeding
+        const label nf = fluid.size();
+        const label keep =
+            cf[c] < 1
+          ? min(nf, solidGeometry::thinnedCount(cf[c], lattice.size()))
+          : nf;
+        for (label j = 0; j < keep; ++j)
+        {
+            const label i =
+                keep < nf ? solidGeometry::thinnedIndex(j, nf, keep) : j;
+            depositProfile(k, fluid[i], c, wl);
+        }
+    }
+    const label nEdge = 2*nSamples_ + 1;
+    for (label i = 0; i < profile_.size(); i += nEdge)
+    {
+        for (label e = 1; e < nEdge; ++e)
+        {
+            profile_[i + e] += profile_[i + e - 1];
+        }
+    }
+
     reference_.setSize(cf.size());
     reference_ = 1;
     forAll(nearSolid_, c)
@@ -285,6 +439,10 @@ void Foam::freeSurface::levelSetCells()
         {
             phi_[c] = GREAT;
         }
+        else if (near && invertKernel_ && profileStart_[c] >= 0)
+        {
+            phi_[c] = profileLevelSet(c, alpha_[c]*cf[c]);
+        }
         else
         {
             phi_[c] = levelSet
@@ -322,12 +480,16 @@ void Foam::freeSurface::extendLevelSet(const faceVelocity* U)
     {
         if (!(cf[c] > 0 && cf[c] < 1)) continue;
         const labelVector ijk(grid_.ijk(c));
-        scalar sw = 0, sphi = 0;
+        // Per kind of neighbour (0: across the vertical, 1: along it):
+        // open face weight and weighted level set
+        scalar sws[2] = {0, 0}, sphis[2] = {0, 0};
         for (direction d = 0; d < 3 && U; ++d)
         {
             if (!grid_.solved(d)) continue;
             const label s = stride[d];
             const scalarField& A = U->open(d);
+            scalar& sw = sws[d == up_];
+            scalar& sphi = sphis[d == up_];
             if (ijk[d] > 0 && cf[c - s] > 0 && phi_[c - s] < GREAT)
             {
                 const scalar w = A[grid_.faceIndex(d, ijk)];
@@ -343,6 +505,17 @@ void Foam::freeSurface::extendLevelSet(const faceVelocity* U)
                 sphi += w*phi_[c + s];
             }
         }
+        // The neighbours across the vertical give a horizontal surface's
+        // level set as it is; those above and below a cell more or less:
+        // they count only when no neighbour across the vertical is open.
+        // (With all of them, a box tilted through still water stirred it
+        // to 1.6e-3 m/s, against 1.4e-4; shifting those above and below
+        // by a cell was as calm there, but the noisy deposit under a
+        // rising box then read air, and its momentum balance was off by
+        // 0.35 of its net weight's impulse, against 0.01)
+        const label kind = sws[0] > 0 ? 0 : 1;
+        const scalar sw = sws[kind];
+        const scalar sphi = sphis[kind];
         if (sw > 0 && (phi_[c] == GREAT || sphi/sw < -deepFraction*h))
         {
             // Under water by the neighbours: liquid, whatever the cell's

@@ -38,6 +38,18 @@ Description
     change, for the cells within one cell of a solid's boundary (nearSolid);
     reference() is 1 elsewhere.
 
+    The level set of a nearSolid cell is the height of the horizontal
+    surface below which the seeding's lattice of the fluid (the particles
+    a still tank is seeded with, thinned in cut cells as the solids thin
+    them) deposits what the particles deposit into it: its profile, the
+    lattice's deposit below each of 2 m + 1 heights over the kernel's reach
+    (m rows of particles per cell). Still water next to any solid is then
+    read at its level; the kernel's open-water response against the fine
+    lattice put a cut cell's surface at a box tilted through the water line
+    up to a quarter of a cell off, and the water moved at 1.6e-2 m/s. Cut
+    cells too small to tell take the level set of their neighbours across
+    the vertical (those above or below only when there are none).
+
 SourceFiles
     freeSurface.C
 
@@ -109,6 +121,23 @@ class freeSurface
         //- Scratch deposit of the reference lattice
         scalarField refDeposit_;
 
+        //- The vertical (the grid axis along g) and its sense (+1: up is
+        //  +x_up)
+        direction up_;
+        scalar upSign_;
+
+        //- Start of each nearSolid cell's vertical profile in profile_
+        //  (-1: none)
+        labelList profileStart_;
+
+        //- Per nearSolid cell: the reference deposit of the samples below
+        //  each of the 2 n + 1 slab edges that span the kernel's reach in
+        //  the vertical, [-h, h] about the centre (n samples per cell)
+        scalarField profile_;
+
+        //- Samples per cell of the reference lattice (and profile slabs)
+        label nSamples_;
+
         //- Scratch of extendLevelSet: the cut cells it sets and their
         //  level set (kept: no allocation per step)
         DynamicList<label> extendCells_;
@@ -175,6 +204,21 @@ class freeSurface
         //  blocks; returns the boundary cells' count
         label markNearSolid(const scalarField& cellFraction);
 
+        //- Number the profiles of the nearSolid cells with fluid
+        void startProfiles(const scalarField& cellFraction);
+
+        //- Add a sample's deposit at x into cell own to the profiles of the
+        //  cells it reaches (as deposit() does: the weight of a missing or
+        //  wholly solid cell to own)
+        void depositProfile(const kernelStencil& k, const point& x, label own, scalar w);
+
+        //- Level set of a nearSolid cell from the liquid deposit into it,
+        //  dep (cells' volume): the height of the horizontal surface below
+        //  which the fluid's reference deposit is dep (exact for still
+        //  water next to any solid, where the kernel's plane response of
+        //  the open, levelSet(), is not)
+        scalar profileLevelSet(const label c, const scalar dep) const;
+
         //- Level set at a cell centre from its particle volume fraction.
         //  The hat kernel turns a plane surface at signed distance s h
         //  (s > 0: the centre is in air) into alpha = (1 - s)^2/2 for
@@ -227,7 +271,12 @@ public:
 
         //- Rebuild the reference filling near the solids (when they have
         //  changed); nothing to do without solids
-        void updateReference(const solidGeometry& solids);
+        void updateReference
+        (
+            const solidGeometry& solids,
+            const vector& g,
+            const List<point>& lattice
+        );
 
         //- Cells whose kernel reaches a solid's boundary
         const List<bool>& nearSolid() const { return nearSolid_; }

@@ -135,13 +135,6 @@ class picinParticles
         label nRemoved_;
 
 
-    // Private Member Functions
-
-        //- Sub-cell positions of one cell, sorted along the gravity
-        //  direction (lowest first)
-        List<point> subCellPositions(const vector& g) const;
-
-
 public:
 
     // Static Data
@@ -180,6 +173,11 @@ public:
             label size() const { return x_.size(); }
             const word& cloudName() const { return cloudName_; }
             label particlesPerCell() const { return nPerCell_; }
+
+            //- The seeding's positions in a cell (unit cell coordinates,
+            //  one per particle), sorted along the gravity direction
+            //  (lowest first)
+            List<point> subCellPositions(const vector& g) const;
 
             DynamicList<point>& x() { return x_; }
             const DynamicList<point>& x() const { return x_; }

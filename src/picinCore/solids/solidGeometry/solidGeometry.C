@@ -717,7 +717,7 @@ const
     {
         const scalar f = cellFraction_[c];
         const label k = count[c];
-        const label keep = label(f*N + 0.5);
+        const label keep = thinnedCount(f, N);
         if (f <= 0 || f >= 1 || k <= keep) continue;
         for (label j = 0; j < k; ++j)
         {
@@ -725,7 +725,7 @@ const
         }
         for (label j = 0; j < keep; ++j)
         {
-            drop[start[c] + label((j + 0.5)*k/keep)] = false;
+            drop[start[c] + thinnedIndex(j, k, keep)] = false;
         }
         n += k - keep;
     }

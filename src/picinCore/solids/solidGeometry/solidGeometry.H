@@ -325,6 +325,25 @@ public:
             //  removed
             label thinCutCells(picinParticles& particles) const;
 
+            //- The particles a cut cell of fluid fraction f keeps of N per
+            //  cell
+            static label thinnedCount(const scalar f, const label N)
+            {
+                return label(f*N + 0.5);
+            }
+
+            //- Which of its k particles (in seeding order) a cut cell
+            //  keeps as its j-th of keep < k
+            static label thinnedIndex
+            (
+                const label j,
+                const label k,
+                const label keep
+            )
+            {
+                return label((j + 0.5)*k/keep);
+            }
+
             //- Move the particles inside or on a solid out of it; returns
             //  the number moved
             label keepOut(picinParticles& particles);

@@ -98,16 +98,16 @@ Foam::freeSurface::kernelStencil Foam::freeSurface::stencil
 }
 
 
-inline void Foam::freeSurface::deposit
+template<class Add>
+inline void Foam::freeSurface::spread
 (
     const kernelStencil& k,
     const point& x,
     const label own,
-    const scalar w0,
-    scalar* target
+    const Add& add
 )
 {
-    // Multilinear deposit on the cell centres; weight that would land on a
+    // Multilinear weights on the cell centres; weight that would land on a
     // cell that does not exist, or lies wholly in a solid, goes to the
     // point's own cell: next to a wall on a grid line a regular lattice
     // then still gives alpha = 1
@@ -120,7 +120,7 @@ inline void Foam::freeSurface::deposit
         const label idx = base + off[c];
         if (k.cellLabels[idx] >= 0 && k.fraction[idx] > 0)
         {
-            target[idx] += w0*w[c];
+            add(idx, w[c]);
         }
         else
         {
@@ -129,8 +129,21 @@ inline void Foam::freeSurface::deposit
     }
     if (lost > 0)
     {
-        target[own] += w0*lost;
+        add(own, lost);
     }
+}
+
+
+inline void Foam::freeSurface::deposit
+(
+    const kernelStencil& k,
+    const point& x,
+    const label own,
+    const scalar w0,
+    scalar* target
+)
+{
+    spread(k, x, own, [=](const label i, const scalar w) { target[i] += w0*w; });
 }
 
 
@@ -222,36 +235,20 @@ void Foam::freeSurface::depositProfile
     const scalar hu = grid_.spacing()[up_];
     const scalar slab = hu/nSamples_;
     const label nSlab = 2*nSamples_;
-    scalar w[8];
-    const label base = k.cells.weights(x, w);
-    const label* off = k.cells.offsets();
-    scalar lost = 0;
-    auto add = [&](const label t, const scalar wt)
-    {
-        if (profileStart_[t] < 0) return;
-        const scalar above =
-            upSign_*(x[up_] - grid_.cellCentre(grid_.ijk(t))[up_]);
-        const label s =
-            min(nSlab - 1, max(label(0), label(std::floor((above + hu)/slab))));
-        // Slab s ends at edge s + 1 (summed into edges after the pass)
-        profile_[profileStart_[t] + s + 1] += w0*wt;
-    };
-    for (label c = 0; c < k.cells.nCorners(); ++c)
-    {
-        const label idx = base + off[c];
-        if (k.cellLabels[idx] >= 0 && k.fraction[idx] > 0)
+    spread
+    (
+        k, x, own,
+        [&](const label t, const scalar w)
         {
-            add(idx, w[c]);
+            if (profileStart_[t] < 0) return;
+            const scalar above =
+                upSign_*(x[up_] - grid_.cellCentre(grid_.ijk(t))[up_]);
+            const label s =
+                min(nSlab - 1, max(label(0), label(std::floor((above + hu)/slab))));
+            // Slab s ends at edge s + 1 (summed into edges after the pass)
+            profile_[profileStart_[t] + s + 1] += w0*w;
         }
-        else
-        {
-            lost += w[c];
-        }
-    }
-    if (lost > 0)
-    {
-        add(own, lost);
-    }
+    );
 }
 
 

@@ -161,6 +161,19 @@ class freeSurface
         //- The stencil for the cells' fluid fractions cellFraction
         kernelStencil stencil(const scalarField& cellFraction) const;
 
+        //- Hand add(cell, weight) the multilinear hat kernel's weights of
+        //  a point at x in structured cell own on the cell centres; the
+        //  part that would land on a missing or wholly solid cell goes to
+        //  own
+        template<class Add>
+        static inline void spread
+        (
+            const kernelStencil& k,
+            const point& x,
+            const label own,
+            const Add& add
+        );
+
         //- Add weight w of a point at x in structured cell own to target
         //  with the multilinear hat kernel on the cell centres; the part
         //  that would land on a missing or wholly solid cell goes to own
@@ -208,9 +221,15 @@ class freeSurface
         void startProfiles(const scalarField& cellFraction);
 
         //- Add a sample's deposit at x into cell own to the profiles of the
-        //  cells it reaches (as deposit() does: the weight of a missing or
-        //  wholly solid cell to own)
-        void depositProfile(const kernelStencil& k, const point& x, label own, scalar w);
+        //  cells it reaches (spread: the weight of a missing or wholly
+        //  solid cell to own)
+        void depositProfile
+        (
+            const kernelStencil& k,
+            const point& x,
+            const label own,
+            const scalar w
+        );
 
         //- Level set of a nearSolid cell from the liquid deposit into it,
         //  dep (cells' volume): the height of the horizontal surface below

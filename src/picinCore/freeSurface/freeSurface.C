@@ -282,6 +282,69 @@ Foam::scalar Foam::freeSurface::profileLevelSet
 }
 
 
+void Foam::freeSurface::buildProfiles
+(
+    const solidGeometry& solids,
+    const List<point>& lattice,
+    const List<bool>& sampled
+)
+{
+    const scalarField& cf = solids.cellFraction();
+    const labelList& cells = grid_.cellLabels();
+    const vector& h = grid_.spacing();
+    const kernelStencil k(stencil(cf));
+
+    // The profiles: the seeding's lattice of particles in the fluid
+    // (lattice: positions in the unit cell, one per particle), deposited.
+    // Its deposit is what the seeded particles give, also when jittered
+    // (the jitter keeps each particle on its side of the kernel's cell
+    // centre lines, where the deposit is linear in the position); the
+    // fine lattice of the reference is a continuum the particles only
+    // approach as they mix: at a tilted box through the water line it
+    // put the surface of a cut cell a quarter of a cell too deep
+    label rows = 1;
+    while (pow(scalar(rows), scalar(grid_.nDim())) < lattice.size() - SMALL)
+    {
+        ++rows;
+    }
+    nSamples_ = rows;
+    startProfiles(cf);
+    const scalar wl = 1.0/lattice.size();
+    DynamicList<point> fluid(lattice.size());
+    forAll(sampled, c)
+    {
+        if (!sampled[c] || cells[c] < 0 || cf[c] <= 0) continue;
+        const point lo(grid_.cellCentre(grid_.ijk(c)) - 0.5*h);
+        fluid.clear();
+        for (const point& l : lattice)
+        {
+            const point x(lo + cmptMultiply(l, h));
+            if (cf[c] >= 1 || !solids.inside(x)) fluid.append(x);
+        }
+        // The lattice points a cut cell keeps after seeding
+        const label nf = fluid.size();
+        const label keep =
+            cf[c] < 1
+          ? min(nf, solidGeometry::thinnedCount(cf[c], lattice.size()))
+          : nf;
+        for (label j = 0; j < keep; ++j)
+        {
+            const label i =
+                keep < nf ? solidGeometry::thinnedIndex(j, nf, keep) : j;
+            depositProfile(k, fluid[i], c, wl);
+        }
+    }
+    const label nEdge = 2*nSamples_ + 1;
+    for (label i = 0; i < profile_.size(); i += nEdge)
+    {
+        for (label e = 1; e < nEdge; ++e)
+        {
+            profile_[i + e] += profile_[i + e - 1];
+        }
+    }
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::freeSurface::updateReference
@@ -349,54 +412,7 @@ void Foam::freeSurface::updateReference
         }
     }
 
-    // The profiles: the seeding's lattice of particles in the fluid
-    // (lattice: positions in the unit cell, one per particle), deposited.
-    // Its deposit is what the seeded particles give, also when jittered
-    // (the jitter keeps each particle on its side of the kernel's cell
-    // centre lines, where the deposit is linear in the position); the
-    // fine lattice of the reference is a continuum the particles only
-    // approach as they mix: at a tilted box through the water line it
-    // put the surface of a cut cell a quarter of a cell too deep
-    label rows = 1;
-    while (pow(scalar(rows), scalar(grid_.nDim())) < lattice.size() - SMALL)
-    {
-        ++rows;
-    }
-    nSamples_ = rows;
-    startProfiles(cf);
-    const scalar wl = 1.0/lattice.size();
-    DynamicList<point> fluid(lattice.size());
-    forAll(sampled, c)
-    {
-        if (!sampled[c] || cells[c] < 0 || cf[c] <= 0) continue;
-        const point lo(grid_.cellCentre(grid_.ijk(c)) - 0.5*h);
-        fluid.clear();
-        for (const point& l : lattice)
-        {
-            const point x(lo + cmptMultiply(l, h));
-            if (cf[c] >= 1 || !solids.inside(x)) fluid.append(x);
-        }
-        // The lattice points a cut cell keeps after seeding
-        const label nf = fluid.size();
-        const label keep =
-            cf[c] < 1
-          ? min(nf, solidGeometry::thinnedCount(cf[c], lattice.size()))
-          : nf;
-        for (label j = 0; j < keep; ++j)
-        {
-            const label i =
-                keep < nf ? solidGeometry::thinnedIndex(j, nf, keep) : j;
-            depositProfile(k, fluid[i], c, wl);
-        }
-    }
-    const label nEdge = 2*nSamples_ + 1;
-    for (label i = 0; i < profile_.size(); i += nEdge)
-    {
-        for (label e = 1; e < nEdge; ++e)
-        {
-            profile_[i + e] += profile_[i + e - 1];
-        }
-    }
+    buildProfiles(solids, lattice, sampled);
 
     reference_.setSize(cf.size());
     reference_ = 1;

@@ -220,6 +220,16 @@ class freeSurface
         //- Number the profiles of the nearSolid cells with fluid
         void startProfiles(const scalarField& cellFraction);
 
+        //- The profiles of the nearSolid cells from the seeding's lattice
+        //  (unit cell positions, one per particle) in the fluid of the
+        //  sampled cells
+        void buildProfiles
+        (
+            const solidGeometry& solids,
+            const List<point>& lattice,
+            const List<bool>& sampled
+        );
+
         //- Add a sample's deposit at x into cell own to the profiles of the
         //  cells it reaches (spread: the weight of a missing or wholly
         //  solid cell to own)

@@ -41,7 +41,6 @@ static const scalar deepFraction = 0.25;
 
 
 
-
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
@@ -286,6 +285,7 @@ void Foam::freeSurface::buildProfiles
 (
     const solidGeometry& solids,
     const List<point>& lattice,
+    const label rows,
     const List<bool>& sampled
 )
 {
@@ -302,11 +302,6 @@ void Foam::freeSurface::buildProfiles
     // fine lattice of the reference is a continuum the particles only
     // approach as they mix: at a tilted box through the water line it
     // put the surface of a cut cell a quarter of a cell too deep
-    label rows = 1;
-    while (pow(scalar(rows), scalar(grid_.nDim())) < lattice.size() - SMALL)
-    {
-        ++rows;
-    }
     nSamples_ = rows;
     startProfiles(cf);
     const scalar wl = 1.0/lattice.size();
@@ -351,7 +346,7 @@ void Foam::freeSurface::updateReference
 (
     const solidGeometry& solids,
     const vector& g,
-    const List<point>& lattice
+    const picinParticles& particles
 )
 {
     up_ = findMax(cmptMag(g));
@@ -412,7 +407,13 @@ void Foam::freeSurface::updateReference
         }
     }
 
-    buildProfiles(solids, lattice, sampled);
+    buildProfiles
+    (
+        solids,
+        particles.subCellPositions(g),
+        particles.subCellsPerDirection(),
+        sampled
+    );
 
     reference_.setSize(cf.size());
     reference_ = 1;

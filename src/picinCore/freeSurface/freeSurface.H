@@ -33,8 +33,8 @@ Description
     Near solids a uniform filling does not give alpha = 1 (the kernel of a
     cell next to a cut cell reaches into the solid, and the fluid part of a
     cut cell is not spread evenly over it). The reference filling there is
-    the same deposit of a fine regular lattice of samples (8 per direction
-    per cell) of the fluid: updateReference() builds it whenever the solids
+    the same deposit of a fine regular lattice of samples (16 per direction
+    per cell in 2D, 8 in 3D) of the fluid: updateReference() builds it whenever the solids
     change, for the cells within one cell of a solid's boundary (nearSolid);
     reference() is 1 elsewhere.
 
@@ -130,12 +130,13 @@ class freeSurface
         //  (-1: none)
         labelList profileStart_;
 
-        //- Per nearSolid cell: the reference deposit of the samples below
-        //  each of the 2 n + 1 slab edges that span the kernel's reach in
-        //  the vertical, [-h, h] about the centre (n samples per cell)
+        //- Per nearSolid cell: the seeding lattice's deposit below each of
+        //  the 2 m + 1 slab edges that span the kernel's reach in the
+        //  vertical, [-h, h] about the centre (m rows of the lattice per
+        //  cell)
         scalarField profile_;
 
-        //- Samples per cell of the reference lattice (and profile slabs)
+        //- Rows of the seeding lattice per cell, m (profile slabs per cell)
         label nSamples_;
 
         //- Scratch of extendLevelSet: the cut cells it sets and their
@@ -221,12 +222,13 @@ class freeSurface
         void startProfiles(const scalarField& cellFraction);
 
         //- The profiles of the nearSolid cells from the seeding's lattice
-        //  (unit cell positions, one per particle) in the fluid of the
-        //  sampled cells
+        //  (unit cell positions, one per particle; rows of it per cell)
+        //  in the fluid of the sampled cells
         void buildProfiles
         (
             const solidGeometry& solids,
             const List<point>& lattice,
+            const label rows,
             const List<bool>& sampled
         );
 
@@ -298,13 +300,14 @@ public:
             const faceVelocity* U = nullptr
         );
 
-        //- Rebuild the reference filling near the solids (when they have
-        //  changed); nothing to do without solids
+        //- Rebuild the reference filling and the profiles near the solids
+        //  (when they have changed; g gives the vertical, particles the
+        //  seeding's lattice); nothing to do without solids
         void updateReference
         (
             const solidGeometry& solids,
             const vector& g,
-            const List<point>& lattice
+            const picinParticles& particles
         );
 
         //- Cells whose kernel reaches a solid's boundary

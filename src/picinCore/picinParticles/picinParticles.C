@@ -112,6 +112,14 @@ Foam::wordList Foam::picinParticles::keywords()
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+Foam::label Foam::picinParticles::subCellsPerDirection() const
+{
+    label m = 1;
+    while (pow(scalar(m), scalar(grid_.nDim())) < nPerCell_ - SMALL) ++m;
+    return m;
+}
+
+
 Foam::List<Foam::point> Foam::picinParticles::subCellPositions
 (
     const vector& g
@@ -119,9 +127,7 @@ Foam::List<Foam::point> Foam::picinParticles::subCellPositions
 {
     // m sub-cells per solved direction with m^nDim >= N, then the N lowest
     // (along g) of them
-    const label nDim = grid_.nDim();
-    label m = 1;
-    while (pow(scalar(m), scalar(nDim)) < nPerCell_ - SMALL) ++m;
+    const label m = subCellsPerDirection();
 
     DynamicList<point> pts;
     const label mx = grid_.solved(0) ? m : 1;

@@ -179,6 +179,11 @@ public:
             //  (lowest first)
             List<point> subCellPositions(const vector& g) const;
 
+            //- Sub-cells of the seeding per solved direction: the smallest
+            //  m with m^nDim >= particlesPerCell (rows of particles per
+            //  cell)
+            label subCellsPerDirection() const;
+
             DynamicList<point>& x() { return x_; }
             const DynamicList<point>& x() const { return x_; }
             DynamicList<vector>& u() { return u_; }

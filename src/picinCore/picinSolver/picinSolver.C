@@ -1079,7 +1079,7 @@ void Foam::picinSolver::reconstructSurface()
     startClock();
     if (solidsChanged_)
     {
-        surface_.updateReference(solids_, g_, particles_.subCellPositions(g_));
+        surface_.updateReference(solids_, g_, particles_);
         solidsChanged_ = false;
     }
     surface_.update(particles_, U_.cellFraction(), &U_);

@@ -10,7 +10,12 @@ metric, metricUnit, reference, details, note, extraMetrics, solvers,
 resolutions_<solver>, label_<res>)
 and DIR/<case>/<solver>/<res>/result (key value lines: wallTime, cpuTime,
 steps, simTime, cells, particles, error or value, the case's own keys,
-`plot NAME` for a time-series figure in the run directory).
+`plot NAME` for a time-series figure in the run directory). Further draws
+of a run with another random seed (validation/Allrun -seeds N) are
+DIR/<case>/<solver>/<res>.seed<n>/: a point of the report is then the mean
+of its draws (error, value, every numeric key; times too), the table gives
+the error's sample standard deviation and the number of draws, and the
+Pareto figure the spread as an error bar.
 
 Writes:
   - one table of every run: case, solver, resolution, cells, particles,
@@ -56,6 +61,9 @@ PARETO_DPI = 90
 # The heading of the hand-kept section at the end of the report: carried
 # over from the report being replaced
 PREVIOUS = "## Previous measurements"
+# Keys of a run's result that are names, not measurements (never averaged
+# over draws, even where they read as a number)
+TEXT_KEYS = {"commit", "finishedAt", "lastFinishedAt", "plot"}
 COLOURS = {"picinFoam": "tab:blue", "interFoam": "tab:orange"}
 MARKERS = {"picinFoam": "o", "interFoam": "s"}
 
@@ -87,32 +95,64 @@ def load_case(results, name):
     solvers = info.get("solvers", "").split()
     resolutions = {s: info.get("resolutions_" + s, info.get("resolutions", "")).split()
                    for s in solvers}
-    runs = []
+    # the draws of each (solver, resolution): the run itself first, then
+    # <res>.seed<n> in the order of n
+    draws = {}
     for s in solvers:
         for r in resolutions[s]:
-            d = os.path.join(results, name, s, r)
-            res = read_kv(os.path.join(d, "result"))
-            if not res:
-                continue
-            res.update(solver=s, res=r, dir=d,
-                       label=info.get("label_" + r, r))
-            runs.append(res)
+            names = [r] + sorted(
+                (d for d in os.listdir(os.path.join(results, name, s))
+                 if re.fullmatch(re.escape(r) + r"\.seed[0-9]+", d)),
+                key=lambda d: int(d.rsplit("seed", 1)[1])) \
+                if os.path.isdir(os.path.join(results, name, s)) else []
+            for n in names:
+                d = os.path.join(results, name, s, n)
+                res = read_kv(os.path.join(d, "result"))
+                if res:
+                    res.update(solver=s, res=r, dir=d)
+                    draws.setdefault((s, r), []).append(res)
     ref = info.get("reference", "data").split()
     if len(ref) == 2 and ref[0] == "finest":
-        finest = [x for x in runs if x["solver"] == ref[1]
-                  and resolutions[ref[1]] and x["res"] == resolutions[ref[1]][-1]]
-        vref = num(finest[0], "value") if finest else float("nan")
-        for x in runs:
-            v = num(x, "value")
-            x["error"] = "%.6g" % (100 * abs(v - vref) / abs(vref)) \
-                if np.isfinite(vref) and vref != 0 else "nan"
-            x["isReference"] = bool(finest) and x is finest[0]
+        finest = draws.get((ref[1], resolutions[ref[1]][-1]), []) \
+            if resolutions.get(ref[1]) else []
+        vref = np.mean([num(x, "value") for x in finest]) if finest else float("nan")
+        for (s, r), xs in draws.items():
+            for x in xs:
+                v = num(x, "value")
+                x["error"] = "%.6g" % (100 * abs(v - vref) / abs(vref)) \
+                    if np.isfinite(vref) and vref != 0 else "nan"
+                x["isReference"] = bool(finest) and xs is finest
+    runs = [mean_draws(draws[(s, r)], info.get("label_" + r, r))
+            for s in solvers for r in resolutions[s] if (s, r) in draws]
     info["solverList"] = solvers
     info["resList"] = []
     for s in solvers:
         info["resList"] += [r for r in resolutions[s] if r not in info["resList"]]
     info["runs"] = runs
     return info
+
+
+def mean_draws(xs, label):
+    """One run from the draws xs (dicts of one solver and resolution): the
+    first draw's text keys (its dir and plot), `draws` (their number), and
+    for several the mean of every key all draws give as a number, with its
+    sample standard deviation as <key>_sd."""
+    out = dict(xs[0], label=label, draws=len(xs))
+    if len(xs) == 1:
+        return out
+    for k in xs[0]:
+        if k in TEXT_KEYS or not isinstance(xs[0][k], str):
+            continue
+        v = np.array([num(x, k) for x in xs])
+        if np.all(np.isfinite(v)):
+            out[k] = "%.6g" % v.mean()
+            out[k + "_sd"] = "%.6g" % v.std(ddof=1)
+    # the first and the last draw's end, every draw's commit
+    stamps = sorted(x["finishedAt"] for x in xs if "finishedAt" in x)
+    if stamps:
+        out["finishedAt"], out["lastFinishedAt"] = stamps[0], stamps[-1]
+    out["commit"] = ",".join(sorted(set(x["commit"] for x in xs if "commit" in x)))
+    return out
 
 
 def front(points):
@@ -217,9 +257,42 @@ def metrics(case):
     return out
 
 
-def points(case, solver, key, time="wallTime"):
-    return [(num(x, time), num(x, key), x["label"]) for x in case["runs"]
+def points(case, solver, key, time="wallTime", shift=0):
+    """(time, metric, label) of a solver's runs; shift: the metric moved by
+    that many of its standard deviations over the draws (0 where none)."""
+    def value(x):
+        sd = num(x, key + "_sd")
+        return num(x, key) + (shift * sd if np.isfinite(sd) else 0)
+    return [(num(x, time), value(x), x["label"]) for x in case["runs"]
             if x["solver"] == solver and not x.get("isReference")]
+
+
+def equal_error_ratio(fp, fi):
+    """interFoam's time over picinFoam's at the geometric middle of the
+    errors both fronts reach (None where they do not overlap)."""
+    if not fp or not fi:
+        return None
+    tp, ep = np.array([p[0] for p in fp]), np.array([p[1] for p in fp])
+    ti, ei = np.array([p[0] for p in fi]), np.array([p[1] for p in fi])
+    lo, hi = max(ep.min(), ei.min()), min(ep.max(), ei.max())
+    if lo > hi:
+        return None
+    e = math.sqrt(lo * hi)
+    return interp_log(ei[::-1], ti[::-1], e) / interp_log(ep[::-1], tp[::-1], e)
+
+
+def spread_text(case, key):
+    """How the equal-error ratio moves with picinFoam's errors at their mean
+    minus and plus one standard deviation of the draws ("" without draws)."""
+    if not any(np.isfinite(num(x, key + "_sd")) for x in case["runs"]
+               if x["solver"] == "picinFoam"):
+        return ""
+    fi = front(points(case, "interFoam", key))
+    r = [equal_error_ratio(front(points(case, "picinFoam", key, shift=k)), fi)
+         for k in (-1, 1)]
+    return ("With picinFoam's errors at their mean minus and plus one standard "
+            "deviation of its draws, the equal-error ratio is %s and %s." % tuple(
+                "%.3g" % v if v else "none (no overlap)" for v in r))
 
 
 def pareto_plot(case, path):
@@ -238,6 +311,17 @@ def pareto_plot(case, path):
             pts.sort()
             ax.plot([p[0] for p in pts], [p[1] for p in pts], "-" + MARKERS.get(s, "^"),
                     color=COLOURS.get(s), label=s)
+            # the spread of the draws (the error's sample standard deviation;
+            # on log axes the lower bar stops at a tenth of the mean)
+            sd = {x["label"]: num(x, key + "_sd") for x in case["runs"]
+                  if x["solver"] == s}
+            bars = [(t, e, sd[lab]) for t, e, lab in pts
+                    if np.isfinite(sd.get(lab, float("nan")))]
+            if bars:
+                ax.errorbar([b[0] for b in bars], [b[1] for b in bars],
+                            yerr=[[min(b[2], 0.9 * b[1]) for b in bars],
+                                  [b[2] for b in bars]],
+                            fmt="none", ecolor=COLOURS.get(s), capsize=3)
             for t, e, lab in pts:
                 ax.annotate(lab, (t, e), textcoords="offset points", xytext=(4, 4),
                             fontsize=7, color=COLOURS.get(s))
@@ -291,6 +375,25 @@ def fmt(v, spec="%.3g"):
     return spec % v if np.isfinite(v) else "-"
 
 
+def with_sd(x, key, spec="%.4g", sd=True):
+    """A result's value as the table shows it: as written for one draw, the
+    mean (and its sample standard deviation: sd) for several."""
+    if key + "_sd" not in x:
+        return x.get(key, "-")
+    m, d = num(x, key), num(x, key + "_sd")
+    # draws that print the same value differ by round-off only
+    return spec % m + ((" ± %.2g" % d if d > 1e-9 * abs(m) else " ± 0") if sd else "")
+
+
+def error_text(x):
+    """The table's error: the value, or for several draws their mean, sample
+    standard deviation and number ("6.9 ± 1.3 (9)")."""
+    if "error_sd" not in x:
+        return fmt(num(x, "error"), "%.3g")
+    return "%s ± %s (%d)" % (fmt(num(x, "error"), "%.3g"),
+                             fmt(num(x, "error_sd"), "%.2g"), x["draws"])
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawTextHelpFormatter)
@@ -316,13 +419,15 @@ def main(argv=None):
            "Written by `validation/Allrun -%s` (validation/scripts/report.py) "
            "from the runs under validation/results/%s/. Each case runs "
            "picinFoam and its interFoam twin at the resolutions listed, "
-           "serially, one run at a time, with `nice -n 5` on a machine shared "
-           "with other work: wall times are whole runs (meshing, set-up and "
+           "each run serially (one process, one core), on a machine shared "
+           "with other work (other runs among it): wall times are whole runs (meshing, set-up and "
            "solver); the CPU time (user + system of the run's processes) is "
            "less sensitive to the load." % (a.mode, a.mode), ""]
     runs = [x for c in cases for x in c["runs"]]
-    stamps = sorted(x["finishedAt"] for x in runs if "finishedAt" in x)
-    commits = sorted(set(x["commit"] for x in runs if "commit" in x))
+    stamps = sorted(x[k] for x in runs for k in ("finishedAt", "lastFinishedAt")
+                    if k in x)
+    commits = sorted(set(c for x in runs if x.get("commit")
+                         for c in x["commit"].split(",")))
     out += ["Mode **%s**%s. Runs finished %s, at commit %s." % (
         a.mode, " (coarse resolutions, short times: a check in minutes, "
         "not the converged answer; `validation/Allrun -full` for that)"
@@ -331,33 +436,44 @@ def main(argv=None):
         ", ".join(commits) or "unrecorded"), ""]
     out += ["## What the runs were made with", ""] + reproducibility(top) + [""]
 
-    total_wall = sum(num(x, "wallTime") for c in cases for x in c["runs"]
+    # a point of several draws stands for that many runs of its mean times
+    total_wall = sum(num(x, "wallTime") * x["draws"] for c in cases for x in c["runs"]
                      if np.isfinite(num(x, "wallTime")))
-    total_cpu = sum(num(x, "cpuTime") for c in cases for x in c["runs"]
+    total_cpu = sum(num(x, "cpuTime") * x["draws"] for c in cases for x in c["runs"]
                     if np.isfinite(num(x, "cpuTime")))
+    n_runs = sum(x["draws"] for x in runs)
+    drawn = sorted(set("%s %s" % (c["name"], x["solver"]) for c in cases
+                       for x in c["runs"] if x["draws"] > 1))
     loads = [num(x, "loadAverage") for x in runs if np.isfinite(num(x, "loadAverage"))]
     out += ["## All runs", "",
-            "%d runs, one at a time on one core: %.0f s wall (%.1f min), %.0f s CPU "
+            "%d runs, each on one core: %.0f s wall (%.1f min), %.0f s CPU "
             "(%.1f min) in all%s." % (
-                len(runs), total_wall, total_wall / 60, total_cpu, total_cpu / 60,
+                n_runs, total_wall, total_wall / 60, total_cpu, total_cpu / 60,
                 "; the machine's load average (1 min) at the runs' ends %.1f-%.1f on "
                 "%d cores: the other work on it stretches the wall times"
-                % (min(loads), max(loads), os.cpu_count()) if loads else ""), "",
-            "| case | solver | resolution | cells | particles | simulated (s) "
+                % (min(loads), max(loads), os.cpu_count()) if loads else ""), ""]
+    if drawn:
+        out += ["A picinFoam run is one draw of its particles' random jitter "
+                "(`seed` in constant/picinProperties). Where a row gives "
+                "\"mean ± sd (n)\", it is n runs with seeds 1234 (the "
+                "tutorial's), 1, ..., n-1 (`validation/Allrun -seeds n`): its "
+                "error, times and other numbers are the means of the draws, sd "
+                "their sample standard deviation (the Pareto figures' error "
+                "bars), and the ratios use the means (%s)." % ", ".join(drawn), ""]
+    out += ["| case | solver | resolution | cells | particles | simulated (s) "
             "| wall (s) | CPU (s) | steps | error | unit | details |",
             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for c in cases:
         details = c.get("details", "").split()
         for x in c["runs"]:
-            det = ", ".join("%s %s" % (k, x[k]) for k in details if k in x)
+            det = ", ".join("%s %s" % (k, with_sd(x, k)) for k in details if k in x)
             if x.get("isReference"):
                 det = ("reference; " + det) if det else "reference"
             out.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
                 c["name"], x["solver"], x["label"], x.get("cells", "-"),
                 fmt(num(x, "particles"), "%.0f"), x.get("simTime", "-"),
                 fmt(num(x, "wallTime"), "%.1f"), fmt(num(x, "cpuTime"), "%.1f"),
-                x.get("steps", "-"), fmt(num(x, "error"), "%.3g"),
-                c.get("metricUnit", ""), det))
+                with_sd(x, "steps", "%.0f", False), error_text(x), c.get("metricUnit", ""), det))
     out.append("")
 
     for c in cases:
@@ -369,7 +485,9 @@ def main(argv=None):
             if "picinFoam" in fronts and "interFoam" in fronts:
                 out += ["%s: %s (%s)." % ("Metric" if key == "error" else "Also `%s`" % key,
                                            name, unit),
-                        "", ratios(fronts["picinFoam"], fronts["interFoam"], unit), ""]
+                        "", " ".join(t for t in (
+                            ratios(fronts["picinFoam"], fronts["interFoam"], unit),
+                            spread_text(c, key)) if t), ""]
                 cpu = {sv: front(points(c, sv, key, "cpuTime")) for sv in c["solverList"]}
                 if all(cpu[sv] for sv in ("picinFoam", "interFoam")):
                     out += ["With the CPU time (user + system, less sensitive to "

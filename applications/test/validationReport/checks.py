@@ -1,0 +1,120 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The `draws` check of applications/test/validationReport/Alltest:
+validation/scripts/report.py on made-up results (two solvers, two
+resolutions, picinFoam with two and three draws).
+
+    checks.py TOP RUNDIR
+"""
+
+import math
+import os
+import re
+import subprocess
+import sys
+
+import numpy as np
+
+# The made-up runs: (solver, run directory, wall time s, error %)
+RUNS = [
+    ("picinFoam", "1", 10.0, 10.0), ("picinFoam", "1.seed1", 14.0, 12.0),
+    ("picinFoam", "2", 90.0, 4.0), ("picinFoam", "2.seed1", 100.0, 6.0),
+    ("picinFoam", "2.seed2", 110.0, 8.0),
+    ("interFoam", "1", 50.0, 9.0), ("interFoam", "2", 1000.0, 3.0),
+]
+# The ratio is printed to 3 digits
+RATIO_TOL = 5e-3
+
+
+def write_case(results):
+    case = os.path.join(results, "synthetic")
+    os.makedirs(case, exist_ok=True)
+    with open(os.path.join(case, "info"), "w") as f:
+        f.write("title Synthetic\nmetric made-up error\nmetricUnit %\n"
+                "reference data\nsolvers picinFoam interFoam\n"
+                "resolutions_picinFoam 1 2\nresolutions_interFoam 1 2\n"
+                "label_1 coarse\nlabel_2 fine\n")
+    for solver, name, wall, error in RUNS:
+        d = os.path.join(case, solver, name)
+        os.makedirs(d, exist_ok=True)
+        with open(os.path.join(d, "result"), "w") as f:
+            f.write("wallTime %g\ncpuTime %g\nsteps 100\nsimTime 1\ncells 10\n"
+                    "commit abc%s\nfinishedAt 2026-01-01T00:00Z\nerror %g\n"
+                    % (wall, 0.9 * wall, len(name), error))
+
+
+def expected_ratio():
+    """interFoam's time over picinFoam's at the geometric middle of the
+    errors both reach, on the fronts of the means (log-log interpolation)."""
+    def means(solver):
+        pts = {}
+        for s, name, wall, error in RUNS:
+            if s == solver:
+                pts.setdefault(name.split(".")[0], []).append((wall, error))
+        return sorted((np.mean([p[0] for p in v]), np.mean([p[1] for p in v]))
+                      for v in pts.values())
+    p, i = means("picinFoam"), means("interFoam")
+    e = math.sqrt(max(p[-1][1], i[-1][1]) * min(p[0][1], i[0][1]))
+
+    def time_at(front, e):
+        (t0, e0), (t1, e1) = front
+        w = (math.log(e0) - math.log(e)) / (math.log(e0) - math.log(e1))
+        return math.exp(math.log(t0) + w * (math.log(t1) - math.log(t0)))
+    return time_at(i, e) / time_at(p, e)
+
+
+def main(top, run):
+    results = os.path.join(run, "results")
+    write_case(results)
+    out = os.path.join(run, "REPORT.md")
+    r = subprocess.run(["/usr/bin/python3", os.path.join(top, "validation", "scripts",
+                                                         "report.py"),
+                        "--mode", "full", "--results", results, "--out", out,
+                        "--figures", os.path.join(run, "figures")],
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        print("FAIL: draws: report.py failed: %s" % r.stderr.strip()[-300:])
+        return 1
+    text = open(out).read()
+    rc = 0
+    rows = {}
+    for line in text.splitlines():
+        c = [x.strip() for x in line.split("|")]
+        if len(c) > 10 and c[1] == "synthetic":
+            rows[(c[2], c[3])] = c
+    # mean, sample sd and count; the wall time the mean
+    want = {("picinFoam", "coarse"): ("11 ± 1.4 (2)", "12.0"),
+            ("picinFoam", "fine"): ("6 ± 2 (3)", "100.0"),
+            ("interFoam", "coarse"): ("9", "50.0"),
+            ("interFoam", "fine"): ("3", "1000.0")}
+    for k, (err, wall) in want.items():
+        got = rows.get(k)
+        if not got or got[10] != err or got[7] != wall:
+            print("FAIL: draws: %s %s: error '%s', wall '%s'; expected '%s', '%s'"
+                  % (k[0], k[1], got[10] if got else "no row", got[7] if got else "",
+                     err, wall))
+            rc = 1
+    m = re.search(r"(\d+) runs, each on one core: (\d+) s wall", text)
+    total = sum(x[2] for x in RUNS)
+    if not m or int(m.group(1)) != len(RUNS) or abs(int(m.group(2)) - total) > 0.5:
+        print("FAIL: draws: totals '%s', expected %d runs, %.0f s"
+              % (m.group(0) if m else "none", len(RUNS), total))
+        rc = 1
+    m = re.search(r"At equal error picinFoam is ([0-9.]+) times faster", text)
+    ratio = expected_ratio()
+    if not m or abs(float(m.group(1)) / ratio - 1) > RATIO_TOL:
+        print("FAIL: draws: equal-error ratio %s, expected %.4g"
+              % (m.group(1) if m else "none", ratio))
+        rc = 1
+    if "mean minus and plus one standard deviation" not in text:
+        print("FAIL: draws: no ratio at the mean -/+ one standard deviation")
+        rc = 1
+    if rc == 0:
+        print("PASS: draws: means, sample sd and counts of 2 and 3 draws, %d runs "
+              "%.0f s in all, equal-error ratio %s (expected %.4g)"
+              % (len(RUNS), total, m.group(1), ratio))
+    return rc
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1], sys.argv[2]))

@@ -825,20 +825,13 @@ Foam::scalar Foam::picinSolver::velocityScale() const
 }
 
 
-void Foam::picinSolver::setDeltaT()
+void Foam::picinSolver::courantRates(scalar& rateMax, scalar& rateMean)
 {
-    Time& runTime = const_cast<Time&>(mesh_.time());
-
-    // The step's start, should it be taken again
-    timeStart_ = runTime.value();
-    lastDeltaTStart_ = lastDeltaT_;
-    writeIndexStart_ = runTime.*timeStateAccess::writeTimeIndex();
-
     // The particles' Courant rates: those checkStep() measured at the end
     // of the last step (nothing moves them in between), else measured now
     // (the first step of the run)
-    scalar rateMax = endRateMax_;
-    scalar rateMean = endRateMean_;
+    rateMax = endRateMax_;
+    rateMean = endRateMean_;
     if (!endRatesValid_)
     {
         particles_.courantRates(rateMax, rateMean);
@@ -848,42 +841,37 @@ void Foam::picinSolver::setDeltaT()
         }
     }
     endRatesValid_ = false;
+}
 
+
+void Foam::picinSolver::reportVelocityScale() const
+{
     // Nothing in the case moves the water faster than its velocity scale:
-    // far beyond it is a runaway solution
+    // far beyond it is a runaway solution, which checkStep() stops at the
+    // end of every step
     const scalar uScale = velocityScale();
     const scalar uLimit = runawayFactor*uScale + SMALL;
-    if (!velocityScaleReported_)
+    Info<< "Velocity scale " << uScale << " m/s (initial particle"
+        << " speed " << initialSpeed_ << ", free fall "
+        << freeFallSpeed();
+    if (solids_.boundaries().wallSpeed() > 0)
     {
-        Info<< "Velocity scale " << uScale << " m/s (initial particle"
-            << " speed " << initialSpeed_ << ", free fall "
-            << freeFallSpeed();
-        if (solids_.boundaries().wallSpeed() > 0)
-        {
-            Info<< ", moving walls " << solids_.boundaries().wallSpeed();
-        }
-        forAll(models_, i)
-        {
-            Info<< ", " << models_[i]->modelName() << " "
-                << models_[i]->velocityScale();
-        }
-        Info<< "): a particle faster than " << uLimit
-            << " m/s is a runaway" << endl;
-        velocityScaleReported_ = true;
-
-        // The particles the first step starts from: the moving solids of
-        // the function objects (a paddle) removed theirs since seeding
-        // (the short flume's paddle 4800 of 288000), and the particle
-        // balance and the runaway count are taken from here
-        nParticles0_ = returnReduce(particles_.size(), sumOp<label>());
+        Info<< ", moving walls " << solids_.boundaries().wallSpeed();
     }
-    // (checkStep() stops a runaway at the end of every step)
+    forAll(models_, i)
+    {
+        Info<< ", " << models_[i]->modelName() << " "
+            << models_[i]->velocityScale();
+    }
+    Info<< "): a particle faster than " << uLimit
+        << " m/s is a runaway" << endl;
+}
 
+
+void Foam::picinSolver::warnFixedCourant()
+{
+    const Time& runTime = mesh_.time();
     const scalar dt0 = runTime.deltaTValue();
-    CoMax_ = rateMax*dt0;
-    CoMean_ = rateMean*dt0;
-
-    Info<< "Courant Number mean: " << CoMean_ << " max: " << CoMax_ << endl;
 
     if (!adjustTimeStep_ && CoMax_ > maxFixedCourant && !courantWarned_)
     {
@@ -898,63 +886,107 @@ void Foam::picinSolver::setDeltaT()
             << " for Courant " << maxCo_ << "). Warned once." << endl;
         courantWarned_ = true;
     }
+}
 
-    if (debug)
+
+void Foam::picinSolver::reportFastestParticle() const
+{
+    const vector& rh = grid_.rSpacing();
+    label iMax = -1;
+    scalar rMax = -1;
+    forAll(particles_.u(), i)
     {
-        // Where the fastest particle is
-        const vector& rh = grid_.rSpacing();
-        label iMax = -1;
-        scalar rMax = -1;
-        forAll(particles_.u(), i)
-        {
-            const scalar r = cmptMax(cmptMultiply(cmptMag(particles_.u()[i]), rh));
-            if (r > rMax) { rMax = r; iMax = i; }
-        }
-        if (iMax >= 0)
-        {
-            Info<< "    fastest particle at " << particles_.x()[iMax]
-                << " velocity " << particles_.u()[iMax] << endl;
-        }
+        const scalar r = cmptMax(cmptMultiply(cmptMag(particles_.u()[i]), rh));
+        if (r > rMax) { rMax = r; iMax = i; }
+    }
+    if (iMax >= 0)
+    {
+        Info<< "    fastest particle at " << particles_.x()[iMax]
+            << " velocity " << particles_.u()[iMax] << endl;
+    }
+}
+
+
+void Foam::picinSolver::adjustDeltaT(const scalar rateMax)
+{
+    Time& runTime = const_cast<Time&>(mesh_.time());
+    const scalar dt0 = runTime.deltaTValue();
+
+    // The Courant number of a step is that of the velocities the
+    // particles reach in it. Limited on those at its start, the step
+    // grew by up to 20% while the flow accelerated (tutorials/damBreak
+    // reached 0.705 under maxCo 0.5). The step solves (r + a dt) dt =
+    // maxCo for the Courant rate r at its start and the largest rate
+    // of change a of a particle's Courant rate in the last step (|g|/h
+    // in free fall). Not |g|/h always: in water the pressure holds
+    // gravity, and that bound halved the steps of a wave flume (42
+    // steps against 21 over 1.2 s of tutorials/waveFlume/picinFoamShort).
+    // What the pressure adds is known after the projection only:
+    // gridToParticle() shortens a step that went beyond maxCo
+    const scalar a = accelRate_;
+    const scalar denom = rateMax + sqrt(sqr(rateMax) + 4*a*maxCo_);
+    const scalar dtCo = denom > VSMALL ? 2*maxCo_/denom : GREAT;
+    const scalar maxDeltaFact = dtCo/dt0;
+    const scalar deltaTFact =
+        min(min(maxDeltaFact, 1.0 + 0.1*maxDeltaFact), 1.2);
+    scalar dt = min(deltaTFact*dt0, maxDeltaT_);
+    forAll(models_, i)
+    {
+        models_[i]->limitDeltaT(*this, dt);
+    }
+    runTime.setDeltaT(dt);
+
+    // Time::adjustDeltaT rounds the number of steps to the next write
+    // time to the nearest whole number, so the step can grow by up to
+    // half a step (tutorials/damBreak: Courant number 0.565 under
+    // maxCo 0.5 before a write), and shrinks it by a factor 5 at most
+    // (a write time missed after a step taken again shorter): take the
+    // next whole number above
+    runTime.setDeltaT
+    (
+        writeAlignedDeltaT(min(dt, runTime.deltaTValue())),
+        false
+    );
+    Info<< "deltaT = " << runTime.deltaTValue() << endl;
+}
+
+
+void Foam::picinSolver::setDeltaT()
+{
+    Time& runTime = const_cast<Time&>(mesh_.time());
+
+    // The step's start, should it be taken again
+    timeStart_ = runTime.value();
+    lastDeltaTStart_ = lastDeltaT_;
+    writeIndexStart_ = runTime.*timeStateAccess::writeTimeIndex();
+
+    scalar rateMax, rateMean;
+    courantRates(rateMax, rateMean);
+    if (!velocityScaleReported_)
+    {
+        reportVelocityScale();
+        velocityScaleReported_ = true;
+
+        // The particles the first step starts from: the moving solids of
+        // the function objects (a paddle) removed theirs since seeding
+        // (the short flume's paddle 4800 of 288000), and the particle
+        // balance and the runaway count are taken from here
+        nParticles0_ = returnReduce(particles_.size(), sumOp<label>());
     }
 
+    const scalar dt0 = runTime.deltaTValue();
+    CoMax_ = rateMax*dt0;
+    CoMean_ = rateMean*dt0;
+    Info<< "Courant Number mean: " << CoMean_ << " max: " << CoMax_ << endl;
+
+    warnFixedCourant();
+    if (debug)
+    {
+        reportFastestParticle();
+    }
     if (adjustTimeStep_)
     {
-        // The Courant number of a step is that of the velocities the
-        // particles reach in it. Limited on those at its start, the step
-        // grew by up to 20% while the flow accelerated (tutorials/damBreak
-        // reached 0.705 under maxCo 0.5). The step solves (r + a dt) dt =
-        // maxCo for the Courant rate r at its start and the largest rate
-        // of change a of a particle's Courant rate in the last step (|g|/h
-        // in free fall). Not |g|/h always: in water the pressure holds
-        // gravity, and that bound halved the steps of a wave flume (42
-        // steps against 21 over 1.2 s of tutorials/waveFlume/picinFoamShort).
-        // What the pressure adds is known after the projection only:
-        // gridToParticle() shortens a step that went beyond maxCo
-        const scalar a = accelRate_;
-        const scalar denom = rateMax + sqrt(sqr(rateMax) + 4*a*maxCo_);
-        const scalar dtCo = denom > VSMALL ? 2*maxCo_/denom : GREAT;
-        const scalar maxDeltaFact = dtCo/dt0;
-        const scalar deltaTFact =
-            min(min(maxDeltaFact, 1.0 + 0.1*maxDeltaFact), 1.2);
-        scalar dt = min(deltaTFact*dt0, maxDeltaT_);
-        forAll(models_, i)
-        {
-            models_[i]->limitDeltaT(*this, dt);
-        }
-        runTime.setDeltaT(dt);
-
-        // Time::adjustDeltaT rounds the number of steps to the next write
-        // time to the nearest whole number, so the step can grow by up to
-        // half a step (tutorials/damBreak: Courant number 0.565 under
-        // maxCo 0.5 before a write), and shrinks it by a factor 5 at most
-        // (a write time missed after a step taken again shorter): take the
-        // next whole number above
-        runTime.setDeltaT
-        (
-            writeAlignedDeltaT(min(dt, runTime.deltaTValue())),
-            false
-        );
-        Info<< "deltaT = " << runTime.deltaTValue() << endl;
+        adjustDeltaT(rateMax);
     }
 }
 

@@ -508,6 +508,23 @@ public:
             //  the run
             void setDeltaT();
 
+            //- The particles' largest and mean Courant rates (1/s): those
+            //  of the end of the last step, else measured
+            void courantRates(scalar& rateMax, scalar& rateMean);
+
+            //- The velocity scale and the runaway limit, in the log
+            void reportVelocityScale() const;
+
+            //- Warn once when a fixed deltaT exceeds maxFixedCourant
+            void warnFixedCourant();
+
+            //- Where the fastest particle is (debug)
+            void reportFastestParticle() const;
+
+            //- deltaT from maxCo for the largest Courant rate, maxDeltaT,
+            //  the models' limits, aligned with the next write time
+            void adjustDeltaT(const scalar rateMax);
+
 
         // The step
 

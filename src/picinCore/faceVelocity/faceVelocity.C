@@ -85,6 +85,112 @@ void Foam::faceVelocity::normalise()
 }
 
 
+bool Foam::faceVelocity::neighbourMean
+(
+    const direction d,
+    const label idx,
+    const labelVector& c
+)
+{
+    // The mean of the valid neighbours of face idx at (i,j,k) = c, same
+    // direction, into the scratch weight_[d]
+    const scalarField& ud = u_[d];
+    const List<bool>& vd = valid_[d];
+    const labelVector nf(grid_.nFaces(d));
+    const label stride[3] = {1, nf.x(), nf.x()*nf.y()};
+    scalar sum = 0;
+    label cnt = 0;
+    for (direction e = 0; e < 3; ++e)
+    {
+        if (!grid_.solved(e)) continue;
+        if (c[e] > 0 && vd[idx - stride[e]])
+        {
+            sum += ud[idx - stride[e]];
+            ++cnt;
+        }
+        if (c[e] < nf[e] - 1 && vd[idx + stride[e]])
+        {
+            sum += ud[idx + stride[e]];
+            ++cnt;
+        }
+    }
+    if (cnt)
+    {
+        weight_[d][idx] = sum/cnt;
+        return true;
+    }
+    return false;
+}
+
+
+Foam::label Foam::faceVelocity::firstFront(const direction d)
+{
+    // Every invalid face next to a valid one: a scan of the grid
+    const List<bool>& vd = valid_[d];
+    const labelVector nf(grid_.nFaces(d));
+    label nFront = 0;
+    labelVector c;
+    label idx = 0;
+    for (c.z() = 0; c.z() < nf.z(); ++c.z())
+    {
+        for (c.y() = 0; c.y() < nf.y(); ++c.y())
+        {
+            for (c.x() = 0; c.x() < nf.x(); ++c.x(), ++idx)
+            {
+                queued_[idx] = false;
+                if (!vd[idx] && neighbourMean(d, idx, c))
+                {
+                    front_[nFront++] = idx;
+                }
+            }
+        }
+    }
+    return nFront;
+}
+
+
+Foam::label Foam::faceVelocity::nextFront(const direction d, const label nFront)
+{
+    // The invalid neighbours of the front (each once: queued_) that have
+    // a valid neighbour now
+    const List<bool>& vd = valid_[d];
+    const labelVector nf(grid_.nFaces(d));
+    const label stride[3] = {1, nf.x(), nf.x()*nf.y()};
+    label nNext = 0;
+    auto queue = [&](const label j)
+    {
+        if (!vd[j] && !queued_[j])
+        {
+            queued_[j] = true;
+            next_[nNext++] = j;
+        }
+    };
+    for (label fi = 0; fi < nFront; ++fi)
+    {
+        const label i = front_[fi];
+        const labelVector ci(grid_.faceIJK(d, i));
+        for (direction e = 0; e < 3; ++e)
+        {
+            if (!grid_.solved(e)) continue;
+            if (ci[e] > 0) queue(i - stride[e]);
+            if (ci[e] < nf[e] - 1) queue(i + stride[e]);
+        }
+    }
+
+    label n = 0;
+    for (label ni = 0; ni < nNext; ++ni)
+    {
+        const label j = next_[ni];
+        queued_[j] = false;
+        if (neighbourMean(d, j, grid_.faceIJK(d, j)))
+        {
+            front_[n++] = j;
+        }
+    }
+    return n;
+}
+
+
 void Foam::faceVelocity::extrapolate(const label nLayers)
 {
     // Layer by layer, an invalid face next to valid ones takes the mean of
@@ -96,59 +202,12 @@ void Foam::faceVelocity::extrapolate(const label nLayers)
 
         scalarField& ud = u_[d];
         List<bool>& vd = valid_[d];
-        scalarField& values = weight_[d];   // reused as scratch
-        const labelVector nf(grid_.nFaces(d));
-        const label stride[3] = {1, nf.x(), nf.x()*nf.y()};
-
+        const scalarField& values = weight_[d];   // reused as scratch
         front_.setSize(ud.size());
+        next_.setSize(ud.size());
         queued_.setSize(ud.size());
-        label nFront = 0;
 
-        // Mean of the valid neighbours of face idx at (i,j,k) = c
-        auto fill = [&](const label idx, const labelVector& c) -> bool
-        {
-            scalar sum = 0;
-            label cnt = 0;
-            for (direction e = 0; e < 3; ++e)
-            {
-                if (!grid_.solved(e)) continue;
-                if (c[e] > 0 && vd[idx - stride[e]])
-                {
-                    sum += ud[idx - stride[e]];
-                    ++cnt;
-                }
-                if (c[e] < nf[e] - 1 && vd[idx + stride[e]])
-                {
-                    sum += ud[idx + stride[e]];
-                    ++cnt;
-                }
-            }
-            if (cnt)
-            {
-                values[idx] = sum/cnt;
-                return true;
-            }
-            return false;
-        };
-
-        // First layer: scan
-        labelVector c;
-        label idx = 0;
-        for (c.z() = 0; c.z() < nf.z(); ++c.z())
-        {
-            for (c.y() = 0; c.y() < nf.y(); ++c.y())
-            {
-                for (c.x() = 0; c.x() < nf.x(); ++c.x(), ++idx)
-                {
-                    queued_[idx] = false;
-                    if (!vd[idx] && fill(idx, c))
-                    {
-                        front_[nFront++] = idx;
-                    }
-                }
-            }
-        }
-
+        label nFront = firstFront(d);
         for (label layer = 0; layer < nLayers && nFront; ++layer)
         {
             for (label fi = 0; fi < nFront; ++fi)
@@ -158,48 +217,7 @@ void Foam::faceVelocity::extrapolate(const label nLayers)
                 vd[i] = true;
             }
             if (layer == nLayers - 1) break;
-
-            // Candidates of the next layer: invalid neighbours of the front
-            label nNext = 0;
-            next_.setSize(ud.size());
-            for (label fi = 0; fi < nFront; ++fi)
-            {
-                const label i = front_[fi];
-                const labelVector ci(grid_.faceIJK(d, i));
-                for (direction e = 0; e < 3; ++e)
-                {
-                    if (!grid_.solved(e)) continue;
-                    if (ci[e] > 0)
-                    {
-                        const label j = i - stride[e];
-                        if (!vd[j] && !queued_[j])
-                        {
-                            queued_[j] = true;
-                            next_[nNext++] = j;
-                        }
-                    }
-                    if (ci[e] < nf[e] - 1)
-                    {
-                        const label j = i + stride[e];
-                        if (!vd[j] && !queued_[j])
-                        {
-                            queued_[j] = true;
-                            next_[nNext++] = j;
-                        }
-                    }
-                }
-            }
-
-            nFront = 0;
-            for (label ni = 0; ni < nNext; ++ni)
-            {
-                const label j = next_[ni];
-                queued_[j] = false;
-                if (fill(j, grid_.faceIJK(d, j)))
-                {
-                    front_[nFront++] = j;
-                }
-            }
+            nFront = nextFront(d, nFront);
         }
     }
 }

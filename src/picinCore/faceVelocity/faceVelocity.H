@@ -77,6 +77,21 @@ class faceVelocity
 
     // Private Member Functions
 
+        //- The mean of the valid neighbours of face idx (direction d, at c)
+        //  into weight_[d][idx]; false where it has none
+        bool neighbourMean
+        (
+            const direction d,
+            const label idx,
+            const labelVector& c
+        );
+
+        //- The first layer of extrapolation: front_, its size returned
+        label firstFront(const direction d);
+
+        //- The next layer from the first nFront of front_ (overwritten)
+        label nextFront(const direction d, const label nFront);
+
         //- Liquid cell c with every face neighbour liquid or wholly solid
         bool submergedCell(const List<bool>& liquid, const label c) const;
 

@@ -42,6 +42,20 @@ Foam::functionObjects::pistonWaveMaker::rampNames
 });
 
 
+namespace
+{
+    // The axis counts as horizontal when gravity's component along it is
+    // below this fraction of |g| (round-off of a g given as (0 -9.81 0)
+    // is zero; a tilted g is a case error)
+    const Foam::scalar horizontalTol = 1e-6;
+
+    // Times at which a timeSeries displacement is sampled, from the start
+    // to the end time, for its largest excursion (the check that the
+    // paddle stays inside the grid): 4000 resolve a 40 s series to 0.01 s
+    const Foam::label nStrokeSamples = 4000;
+}
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 Foam::wordList Foam::functionObjects::pistonWaveMaker::keywords()
@@ -273,6 +287,149 @@ Foam::functionObjects::pistonWaveMaker::~pistonWaveMaker()
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+void Foam::functionObjects::pistonWaveMaker::readAxis(const dictionary& dict)
+{
+    const uniformGrid& grid = picin_.grid();
+    const vector& g = picin_.g();
+
+    axis_ = uniformGrid::readAxis(dict, "axis");
+    if (!grid.solved(axis_))
+    {
+        FatalIOErrorInFunction(dict)
+            << "axis " << vector::componentNames[axis_]
+            << " is the empty direction of this 2D mesh"
+            << exit(FatalIOError);
+    }
+    if (mag(g[axis_]) > horizontalTol*mag(g))
+    {
+        FatalIOErrorInFunction(dict)
+            << "axis " << vector::componentNames[axis_]
+            << " must be horizontal (gravity " << g << ")"
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::functionObjects::pistonWaveMaker::readWave(const dictionary& dict)
+{
+    const vector& g = picin_.g();
+
+    depth_ = dict.get<scalar>("depth");
+    H_ = dict.get<scalar>("waveHeight");
+    if (dict.found("omega"))
+    {
+        omega_ = dict.get<scalar>("omega");
+    }
+    else
+    {
+        omega_ =
+            constant::mathematical::twoPi/dict.get<scalar>("wavePeriod");
+    }
+    if (depth_ <= 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "depth " << depth_ << " must be positive"
+            << exit(FatalIOError);
+    }
+    if (H_ <= 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "waveHeight " << H_ << " must be positive"
+            << exit(FatalIOError);
+    }
+    if (omega_ <= 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "omega (or wavePeriod) must be positive"
+            << exit(FatalIOError);
+    }
+    k_ = waveTheory::waveNumber(omega_, depth_, mag(g));
+    C_ = waveTheory::pistonTransfer(k_*depth_);
+    e2_ =
+        theory_ == SECONDORDER
+      ? waveTheory::madsenSecondOrder(H_, k_, depth_)
+      : 0;
+}
+
+
+void Foam::functionObjects::pistonWaveMaker::readRamp(const dictionary& dict)
+{
+    if (ramp_ == PERIODS)
+    {
+        nWaves_ = dict.getOrDefault<label>("nWaves", -1);
+        if (nWaves_ == 0 || nWaves_ < -1)
+        {
+            FatalIOErrorInFunction(dict)
+                << "nWaves " << nWaves_ << " must be at least 1"
+                << exit(FatalIOError);
+        }
+    }
+    if (ramp_ == TIME)
+    {
+        rampTime_ = dict.get<scalar>("rampTime");
+        if (rampTime_ <= 0)
+        {
+            FatalIOErrorInFunction(dict)
+                << "rampTime " << rampTime_ << " must be positive"
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
+void Foam::functionObjects::pistonWaveMaker::checkStroke
+(
+    const dictionary& dict
+) const
+{
+    const uniformGrid& grid = picin_.grid();
+
+    // The paddle must stay inside the grid
+    const scalar lo = grid.origin()[axis_];
+    const scalar hi = lo + grid.globalN()[axis_]*grid.spacing()[axis_];
+    scalar amp = 0;
+    if (theory_ == TIMESERIES)
+    {
+        const Time& rt = time_;
+        for (label i = 0; i <= nStrokeSamples; ++i)
+        {
+            const scalar t =
+                rt.startTime().value()
+              + i*(rt.endTime().value() - rt.startTime().value())
+               /nStrokeSamples;
+            amp = max(amp, mag(displacement(t)));
+        }
+    }
+    else
+    {
+        amp = 0.5*H_/C_ + mag(e2_);
+    }
+    if (position_ - amp < lo || position_ + amp > hi)
+    {
+        FatalIOErrorInFunction(dict)
+            << "position " << position_ << ": the paddle moves over ["
+            << position_ - amp << ", " << position_ + amp
+            << "], outside the grid [" << lo << ", " << hi << "] along "
+            << vector::componentNames[axis_] << exit(FatalIOError);
+    }
+}
+
+
+void Foam::functionObjects::pistonWaveMaker::report() const
+{
+    Info<< type() << " " << name() << ": " << theoryNames[theory_];
+    if (theory_ != TIMESERIES)
+    {
+        Info<< ", H " << H_ << ", omega " << omega_ << ", depth " << depth_
+            << ", k " << k_ << " (kh " << k_*depth_ << ", L "
+            << constant::mathematical::twoPi/k_ << "), H/S " << C_
+            << ", stroke S " << H_/C_;
+        if (theory_ == SECONDORDER) Info<< ", e2 " << e2_;
+    }
+    Info<< ", ramp " << rampNames[ramp_] << endl;
+}
+
+
 bool Foam::functionObjects::pistonWaveMaker::read(const dictionary& dict)
 {
     fvMeshFunctionObject::read(dict);
@@ -294,25 +451,7 @@ bool Foam::functionObjects::pistonWaveMaker::read(const dictionary& dict)
         " wave"
     );
 
-    const uniformGrid& grid = picin_.grid();
-    const vector& g = picin_.g();
-
-    axis_ = uniformGrid::readAxis(dict, "axis");
-    if (!grid.solved(axis_))
-    {
-        FatalIOErrorInFunction(dict)
-            << "axis " << vector::componentNames[axis_]
-            << " is the empty direction of this 2D mesh"
-            << exit(FatalIOError);
-    }
-    if (mag(g[axis_]) > 1e-6*mag(g))
-    {
-        FatalIOErrorInFunction(dict)
-            << "axis " << vector::componentNames[axis_]
-            << " must be horizontal (gravity " << g << ")"
-            << exit(FatalIOError);
-    }
-
+    readAxis(dict);
     position_ = dict.get<scalar>("position");
     t0_ = dict.getOrDefault<scalar>("startTime", 0);
     theory_ = theoryNames.get("theory", dict);
@@ -326,102 +465,11 @@ bool Foam::functionObjects::pistonWaveMaker::read(const dictionary& dict)
     }
     else
     {
-        depth_ = dict.get<scalar>("depth");
-        H_ = dict.get<scalar>("waveHeight");
-        if (dict.found("omega"))
-        {
-            omega_ = dict.get<scalar>("omega");
-        }
-        else
-        {
-            omega_ =
-                constant::mathematical::twoPi/dict.get<scalar>("wavePeriod");
-        }
-        if (depth_ <= 0)
-        {
-            FatalIOErrorInFunction(dict)
-                << "depth " << depth_ << " must be positive"
-                << exit(FatalIOError);
-        }
-        if (H_ <= 0)
-        {
-            FatalIOErrorInFunction(dict)
-                << "waveHeight " << H_ << " must be positive"
-                << exit(FatalIOError);
-        }
-        if (omega_ <= 0)
-        {
-            FatalIOErrorInFunction(dict)
-                << "omega (or wavePeriod) must be positive"
-                << exit(FatalIOError);
-        }
-        k_ = waveTheory::waveNumber(omega_, depth_, mag(g));
-        C_ = waveTheory::pistonTransfer(k_*depth_);
-        e2_ =
-            theory_ == SECONDORDER
-          ? waveTheory::madsenSecondOrder(H_, k_, depth_)
-          : 0;
+        readWave(dict);
     }
-
-    if (ramp_ == PERIODS)
-    {
-        nWaves_ = dict.getOrDefault<label>("nWaves", -1);
-        if (nWaves_ == 0 || nWaves_ < -1)
-        {
-            FatalIOErrorInFunction(dict)
-                << "nWaves " << nWaves_ << " must be at least 1"
-                << exit(FatalIOError);
-        }
-    }
-    if (ramp_ == TIME)
-    {
-        rampTime_ = dict.get<scalar>("rampTime");
-        if (rampTime_ <= 0)
-        {
-            FatalIOErrorInFunction(dict)
-                << "rampTime " << rampTime_ << " must be positive"
-                << exit(FatalIOError);
-        }
-    }
-
-    // The paddle must stay inside the grid
-    const scalar lo = grid.origin()[axis_];
-    const scalar hi = lo + grid.globalN()[axis_]*grid.spacing()[axis_];
-    scalar amp = 0;
-    if (theory_ == TIMESERIES)
-    {
-        const Time& rt = time_;
-        for (label i = 0; i <= 4000; ++i)
-        {
-            const scalar t =
-                rt.startTime().value()
-              + i*(rt.endTime().value() - rt.startTime().value())/4000;
-            amp = max(amp, mag(displacement(t)));
-        }
-    }
-    else
-    {
-        amp = 0.5*H_/C_ + mag(e2_);
-    }
-    if (position_ - amp < lo || position_ + amp > hi)
-    {
-        FatalIOErrorInFunction(dict)
-            << "position " << position_ << ": the paddle moves over ["
-            << position_ - amp << ", " << position_ + amp
-            << "], outside the grid [" << lo << ", " << hi << "] along "
-            << vector::componentNames[axis_] << exit(FatalIOError);
-    }
-
-    Info<< type() << " " << name() << ": " << theoryNames[theory_];
-    if (theory_ != TIMESERIES)
-    {
-        Info<< ", H " << H_ << ", omega " << omega_ << ", depth " << depth_
-            << ", k " << k_ << " (kh " << k_*depth_ << ", L "
-            << constant::mathematical::twoPi/k_ << "), H/S " << C_
-            << ", stroke S " << H_/C_;
-        if (theory_ == SECONDORDER) Info<< ", e2 " << e2_;
-    }
-    Info<< ", ramp " << rampNames[ramp_] << endl;
+    readRamp(dict);
+    checkStroke(dict);
+    report();
 
     return true;
 }

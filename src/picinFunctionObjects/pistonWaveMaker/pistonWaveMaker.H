@@ -170,6 +170,22 @@ private:
         //- Largest paddle speed (for the time step)
         scalar maxSpeed() const;
 
+        //- The axis: solved and horizontal
+        void readAxis(const dictionary& dict);
+
+        //- depth, waveHeight, omega or wavePeriod of a periodic theory,
+        //  and the wave number, transfer function and second-order term
+        void readWave(const dictionary& dict);
+
+        //- nWaves (ramp periods) or rampTime (ramp time)
+        void readRamp(const dictionary& dict);
+
+        //- Refuse a paddle whose stroke leaves the grid
+        void checkStroke(const dictionary& dict) const;
+
+        //- The paddle's wave in the log
+        void report() const;
+
         pistonWaveMaker(const pistonWaveMaker&) = delete;
         void operator=(const pistonWaveMaker&) = delete;
 

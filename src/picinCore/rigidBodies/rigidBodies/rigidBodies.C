@@ -56,13 +56,8 @@ namespace Foam
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::rigidBodies::read(const IOobject& io)
+Foam::autoPtr<Foam::IOdictionary> Foam::rigidBodies::readState() const
 {
-    const IOdictionary dict(io);
-    const uniformGrid& grid = picin_.grid();
-    solidGeometry& solids = picin_.solids();
-
-    // The state of a restart
     const Time& runTime = picin_.mesh().time();
     IOobject stateIO
     (
@@ -79,57 +74,51 @@ void Foam::rigidBodies::read(const IOobject& io)
     {
         state.reset(new IOdictionary(stateIO));
     }
+    return state;
+}
 
-    for (const entry& e : dict)
+
+void Foam::rigidBodies::checkOverlap
+(
+    const rigidBody& b,
+    const dictionary& bd
+) const
+{
+    const solidGeometry& solids = picin_.solids();
+    const scalar fixedOverlap = solids.overlapVolume(b.shape(), false);
+    const scalar overlap = solids.overlapVolume(b.shape());
+    const scalar tol = overlapTolerance*b.volume();
+    if (overlap > tol)
     {
-        if (!e.isDict())
+        FatalIOErrorInFunction(bd)
+            << "body " << b.name() << " (bounds "
+            << b.shape().bounds().min() << " "
+            << b.shape().bounds().max() << ") ";
+        if (fixedOverlap >= GREAT)
         {
-            FatalIOErrorInFunction(dict)
-                << "entry " << e.keyword() << ": each body is a dictionary,"
-                << " e.g. " << e.keyword() << " { shape { type box; min"
-                << " (...); max (...); } density 500; }"
-                << exit(FatalIOError);
+            FatalIOError << "reaches beyond the mesh (overlaps a wall)";
         }
-        const dictionary& bd = e.dict();
-        bodies_.append(new rigidBody(e.keyword(), bd, grid, picin_.g()));
-        rigidBody& b = bodies_.last();
-        if (state.valid()) b.readState(state());
-        b.place();
-
-        // Against the walls, the fixed solids and the bodies before it
-        solids.update();
-        const scalar fixedOverlap = solids.overlapVolume(b.shape(), false);
-        const scalar overlap = solids.overlapVolume(b.shape());
-        const scalar tol = overlapTolerance*b.volume();
-        if (overlap > tol)
+        else if (fixedOverlap > tol)
         {
-            FatalIOErrorInFunction(bd)
-                << "body " << b.name() << " (bounds "
-                << b.shape().bounds().min() << " "
-                << b.shape().bounds().max() << ") ";
-            if (fixedOverlap >= GREAT)
-            {
-                FatalIOError << "reaches beyond the mesh (overlaps a wall)";
-            }
-            else if (fixedOverlap > tol)
-            {
-                FatalIOError
-                    << "overlaps a wall of the mesh or a solid of"
-                    << " constant/solids by " << fixedOverlap << " m^3";
-            }
-            else
-            {
-                FatalIOError
-                    << "overlaps another body by " << overlap << " m^3";
-            }
             FatalIOError
-                << nl << "    Move its shape clear of them"
-                << exit(FatalIOError);
+                << "overlaps a wall of the mesh or a solid of"
+                << " constant/solids by " << fixedOverlap << " m^3";
         }
-        solids.attach(b.shape());
+        else
+        {
+            FatalIOError
+                << "overlaps another body by " << overlap << " m^3";
+        }
+        FatalIOError
+            << nl << "    Move its shape clear of them"
+            << exit(FatalIOError);
     }
-    solids.trackOwners();
-    solids.update();
+}
+
+
+void Foam::rigidBodies::removeParticlesInside(const IOobject& io)
+{
+    solidGeometry& solids = picin_.solids();
 
     label nRemoved = 0;
     forAll(bodies_, bi)
@@ -146,6 +135,12 @@ void Foam::rigidBodies::read(const IOobject& io)
         << " particles inside them and "
         << returnReduce(nThinned, sumOp<label>())
         << " more from the cells they cut" << endl;
+}
+
+
+void Foam::rigidBodies::setCoupling()
+{
+    const Time& runTime = picin_.mesh().time();
 
     // The free directions of the coupled solve
     DynamicList<label> dofs;
@@ -188,10 +183,48 @@ void Foam::rigidBodies::read(const IOobject& io)
     Jcell_.setSize(nSlot*bodies_.size());
     Jvalue_.setSize(nSlot*bodies_.size());
     Fc_.setSize(nSlot*bodies_.size(), 0);
+}
+
+
+void Foam::rigidBodies::read(const IOobject& io)
+{
+    const IOdictionary dict(io);
+    const uniformGrid& grid = picin_.grid();
+    solidGeometry& solids = picin_.solids();
+
+    // The state of a restart
+    const autoPtr<IOdictionary> state(readState());
+
+    for (const entry& e : dict)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(dict)
+                << "entry " << e.keyword() << ": each body is a dictionary,"
+                << " e.g. " << e.keyword() << " { shape { type box; min"
+                << " (...); max (...); } density 500; }"
+                << exit(FatalIOError);
+        }
+        const dictionary& bd = e.dict();
+        bodies_.append(new rigidBody(e.keyword(), bd, grid, picin_.g()));
+        rigidBody& b = bodies_.last();
+        if (state.valid()) b.readState(state());
+        b.place();
+
+        // Against the walls, the fixed solids and the bodies before it
+        solids.update();
+        checkOverlap(b, bd);
+        solids.attach(b.shape());
+    }
+    solids.trackOwners();
+    solids.update();
+
+    removeParticlesInside(io);
+    setCoupling();
 
     forAll(bodies_, bi)
     {
-        bodies_[bi].openFile(mesh);
+        bodies_[bi].openFile(picin_.mesh());
     }
 }
 

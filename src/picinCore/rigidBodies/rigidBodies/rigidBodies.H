@@ -202,6 +202,20 @@ class rigidBodies
         //- Read constant/bodies, check and attach the bodies
         void read(const IOobject& io);
 
+        //- <time>/uniform/bodies of a restart (null when there is none)
+        autoPtr<IOdictionary> readState() const;
+
+        //- Refuse a body that reaches beyond the mesh or overlaps a fixed
+        //  solid or a body attached before it (bd: its dictionary)
+        void checkOverlap(const rigidBody& b, const dictionary& bd) const;
+
+        //- Remove the particles inside the bodies, thin the cells they cut
+        //  of a fresh seeding (io: constant/bodies, for the log)
+        void removeParticlesInside(const IOobject& io);
+
+        //- The free directions of the coupled solve and their fields
+        void setCoupling();
+
         //- Visit the faces of direction d that body bi closes, wholly or
         //  in part (solidGeometry::faceOwner), over its bounds and one cell
         //  beyond: visit(structured face c, face index)

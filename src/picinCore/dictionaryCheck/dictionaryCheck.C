@@ -146,4 +146,17 @@ Foam::wordList Foam::dictionaryCheck::writeFileKeywords()
 }
 
 
+Foam::label Foam::dictionaryCheck::warnWriteFileObject
+(
+    const dictionary& dict,
+    const UList<word>& known
+)
+{
+    dictionaryCheck check(dict, functionObjectKeywords());
+    check.add(writeFileKeywords());
+    check.add(known);
+    return check.warn();
+}
+
+
 // ************************************************************************* //

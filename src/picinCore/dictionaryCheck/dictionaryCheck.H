@@ -100,6 +100,15 @@ public:
 
         //- The entries of functionObjects::writeFile
         static wordList writeFileKeywords();
+
+        //- Warn about the entries of a writing function object's
+        //  dictionary that neither it (known) nor functionObject and
+        //  writeFile read; returns their number
+        static label warnWriteFileObject
+        (
+            const dictionary& dict,
+            const UList<word>& known
+        );
 };
 
 

@@ -117,10 +117,7 @@ bool Foam::functionObjects::caissonFriction::read(const dictionary& dict)
     fvMeshFunctionObject::read(dict);
     writeFile::read(dict);
 
-    dictionaryCheck check(dict, dictionaryCheck::functionObjectKeywords());
-    check.add(dictionaryCheck::writeFileKeywords());
-    check.add(keywords());
-    check.warn();
+    dictionaryCheck::warnWriteFileObject(dict, keywords());
 
     readActiveWindow
     (

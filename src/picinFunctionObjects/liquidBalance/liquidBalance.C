@@ -93,9 +93,7 @@ bool Foam::functionObjects::liquidBalance::read(const dictionary& dict)
     fvMeshFunctionObject::read(dict);
     writeFile::read(dict);
 
-    dictionaryCheck check(dict, dictionaryCheck::functionObjectKeywords());
-    check.add(dictionaryCheck::writeFileKeywords());
-    check.warn();
+    dictionaryCheck::warnWriteFileObject(dict, wordList());
 
     return true;
 }

@@ -221,10 +221,7 @@ bool Foam::functionObjects::overtopping::read(const dictionary& dict)
     fvMeshFunctionObject::read(dict);
     writeFile::read(dict);
 
-    dictionaryCheck check(dict, dictionaryCheck::functionObjectKeywords());
-    check.add(dictionaryCheck::writeFileKeywords());
-    check.add(keywords());
-    check.warn();
+    dictionaryCheck::warnWriteFileObject(dict, keywords());
 
     // Counted inside every step: no window, no execute interval
     readActiveWindow

@@ -435,10 +435,7 @@ bool Foam::functionObjects::pistonWaveMaker::read(const dictionary& dict)
     fvMeshFunctionObject::read(dict);
     writeFile::read(dict);
 
-    dictionaryCheck check(dict, dictionaryCheck::functionObjectKeywords());
-    check.add(dictionaryCheck::writeFileKeywords());
-    check.add(keywords());
-    check.warn();
+    dictionaryCheck::warnWriteFileObject(dict, keywords());
 
     // The paddle is a solid in every step: switched off by timeEnd it would
     // leave the flume with no wall where it stood

@@ -104,10 +104,7 @@ bool Foam::functionObjects::waveGauges::read(const dictionary& dict)
     fvMeshFunctionObject::read(dict);
     writeFile::read(dict);
 
-    dictionaryCheck check(dict, dictionaryCheck::functionObjectKeywords());
-    check.add(dictionaryCheck::writeFileKeywords());
-    check.add(keywords());
-    check.warn();
+    dictionaryCheck::warnWriteFileObject(dict, keywords());
 
     gauges_ = dict.get<pointField>("gauges");
     particleVolume_ = dict.getOrDefault<bool>("particleVolume", false);

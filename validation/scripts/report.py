@@ -193,10 +193,8 @@ def ratios(fp, fi, unit, time="wall time", brief=False):
     lo, hi = max(ep.min(), ei.min()), min(ep.max(), ei.max())
     if lo <= hi:
         levels = [lo, math.sqrt(lo * hi), hi] if hi > lo else [lo]
-        parts = []
-        for e in levels:
-            r = interp_log(ei[::-1], ti[::-1], e) / interp_log(ep[::-1], tp[::-1], e)
-            parts.append("%.2f at error %.3g %s" % (r, e, unit))
+        parts = ["%.2f at error %.3g %s" % (time_ratio(fp, fi, e), e, unit)
+                 for e in levels]
         mid = fmt_ratio(parts[len(parts) // 2])
         lines.append("**At equal error picinFoam is %s times faster than interFoam** "
                      "(interFoam's %s over picinFoam's, interpolated on the two "
@@ -267,18 +265,22 @@ def points(case, solver, key, time="wallTime", shift=0):
             if x["solver"] == solver and not x.get("isReference")]
 
 
+def time_ratio(fp, fi, e):
+    """interFoam's time over picinFoam's at error e, each interpolated on
+    its front (lists of (time, error, label), error decreasing) in log space."""
+    def time_at(f):
+        return interp_log([p[1] for p in f][::-1], [p[0] for p in f][::-1], e)
+    return time_at(fi) / time_at(fp)
+
+
 def equal_error_ratio(fp, fi):
-    """interFoam's time over picinFoam's at the geometric middle of the
-    errors both fronts reach (None where they do not overlap)."""
+    """time_ratio at the geometric middle of the errors both fronts reach
+    (None where they do not overlap)."""
     if not fp or not fi:
         return None
-    tp, ep = np.array([p[0] for p in fp]), np.array([p[1] for p in fp])
-    ti, ei = np.array([p[0] for p in fi]), np.array([p[1] for p in fi])
-    lo, hi = max(ep.min(), ei.min()), min(ep.max(), ei.max())
-    if lo > hi:
-        return None
-    e = math.sqrt(lo * hi)
-    return interp_log(ei[::-1], ti[::-1], e) / interp_log(ep[::-1], tp[::-1], e)
+    lo = max(min(p[1] for p in fp), min(p[1] for p in fi))
+    hi = min(max(p[1] for p in fp), max(p[1] for p in fi))
+    return time_ratio(fp, fi, math.sqrt(lo * hi)) if lo <= hi else None
 
 
 def spread_text(case, key):

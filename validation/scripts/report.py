@@ -285,13 +285,16 @@ def equal_error_ratio(fp, fi):
 
 def spread_text(case, key):
     """How the equal-error ratio moves with picinFoam's errors at their mean
-    minus and plus one standard deviation of the draws ("" without draws)."""
+    minus and plus one standard deviation of the draws ("" without draws,
+    or where neither overlaps interFoam's front)."""
     if not any(np.isfinite(num(x, key + "_sd")) for x in case["runs"]
                if x["solver"] == "picinFoam"):
         return ""
     fi = front(points(case, "interFoam", key))
     r = [equal_error_ratio(front(points(case, "picinFoam", key, shift=k)), fi)
          for k in (-1, 1)]
+    if not any(r):
+        return ""   # no overlap either way: the text above says what there is
     return ("With picinFoam's errors at their mean minus and plus one standard "
             "deviation of its draws, the equal-error ratio is %s and %s." % tuple(
                 "%.3g" % v if v else "none (no overlap)" for v in r))

@@ -502,9 +502,13 @@ def main(argv=None):
         if c.get("note"):
             out += [c["note"], ""]
         fig = os.path.join(a.figures, "%s-pareto.png" % c["name"])
-        pareto_plot(c, fig)
-        out += ["![%s: error against wall time](%s/%s)" % (
-            c["name"], rel, os.path.basename(fig)), ""]
+        if any(p[0] > 0 and p[1] > 0 and np.isfinite(p[1]) for key, _, _ in metrics(c)
+               for sv in c["solverList"] for p in points(c, sv, key)):
+            pareto_plot(c, fig)
+            out += ["![%s: error against wall time](%s/%s)" % (
+                c["name"], rel, os.path.basename(fig)), ""]
+        else:
+            out += ["No run with a finite error yet: no Pareto figure.", ""]
         for s in c["solverList"]:
             runs = [x for x in c["runs"] if x["solver"] == s and "plot" in x]
             if not runs:

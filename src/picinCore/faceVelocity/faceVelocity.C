@@ -88,15 +88,15 @@ void Foam::faceVelocity::normalise()
 bool Foam::faceVelocity::neighbourMean
 (
     const direction d,
+    const labelVector& nf,
     const label idx,
     const labelVector& c
 )
 {
     // The mean of the valid neighbours of face idx at (i,j,k) = c, same
-    // direction, into the scratch weight_[d]
+    // direction (nf faces per direction), into the scratch weight_[d]
     const scalarField& ud = u_[d];
     const List<bool>& vd = valid_[d];
-    const labelVector nf(grid_.nFaces(d));
     const label stride[3] = {1, nf.x(), nf.x()*nf.y()};
     scalar sum = 0;
     label cnt = 0;
@@ -138,7 +138,7 @@ Foam::label Foam::faceVelocity::firstFront(const direction d)
             for (c.x() = 0; c.x() < nf.x(); ++c.x(), ++idx)
             {
                 queued_[idx] = false;
-                if (!vd[idx] && neighbourMean(d, idx, c))
+                if (!vd[idx] && neighbourMean(d, nf, idx, c))
                 {
                     front_[nFront++] = idx;
                 }
@@ -182,7 +182,7 @@ Foam::label Foam::faceVelocity::nextFront(const direction d, const label nFront)
     {
         const label j = next_[ni];
         queued_[j] = false;
-        if (neighbourMean(d, j, grid_.faceIJK(d, j)))
+        if (neighbourMean(d, nf, j, grid_.faceIJK(d, j)))
         {
             front_[n++] = j;
         }

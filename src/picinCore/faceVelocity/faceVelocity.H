@@ -77,11 +77,13 @@ class faceVelocity
 
     // Private Member Functions
 
-        //- The mean of the valid neighbours of face idx (direction d, at c)
-        //  into weight_[d][idx]; false where it has none
+        //- The mean of the valid neighbours of face idx (direction d, at c;
+        //  nf = grid_.nFaces(d), computed once by the caller's loop) into
+        //  weight_[d][idx]; false where it has none
         bool neighbourMean
         (
             const direction d,
+            const labelVector& nf,
             const label idx,
             const labelVector& c
         );

@@ -98,43 +98,40 @@ Foam::scalar Foam::functionObjects::relaxationZone::weight
 }
 
 
-bool Foam::functionObjects::relaxationZone::read(const dictionary& dict)
+void Foam::functionObjects::relaxationZone::readAxis(const dictionary& dict)
 {
-    fvMeshFunctionObject::read(dict);
-
-    dictionaryCheck check(dict, dictionaryCheck::functionObjectKeywords());
-    check.add(keywords());
-    check.warn();
-
-    // timeStart and timeEnd gate the relaxation as for any function object
-    readActiveWindow(dict);
-
-    const uniformGrid& grid = picin_.grid();
     axis_ = uniformGrid::readAxis(dict, "axis");
-    const char* axisName = vector::componentNames[axis_];
-    if (!grid.solved(axis_))
+    if (!picin_.grid().solved(axis_))
     {
         FatalIOErrorInFunction(dict)
-            << "axis " << axisName << " is the empty direction of this 2D"
-            << " mesh: the zone would relax every particle or none" << nl
+            << "axis " << vector::componentNames[axis_] << " is the empty"
+            << " direction of this 2D mesh: the zone would relax every"
+            << " particle or none" << nl
             << "    Set axis to the direction the waves travel in (one of"
             << " the solved directions, usually x)" << exit(FatalIOError);
     }
+}
 
+
+void Foam::functionObjects::relaxationZone::readExtent(const dictionary& dict)
+{
     start_ = dict.get<scalar>("start");
     end_ = dict.get<scalar>("end");
 
     // The zone must hold particles: its length, and the part of it inside
     // the grid, at least minZoneCells cells along the axis
+    const uniformGrid& grid = picin_.grid();
+    const char* axisName = vector::componentNames[axis_];
     const scalar h = grid.spacing()[axis_];
     const scalar lo = grid.origin()[axis_];
     const scalar hi = lo + grid.globalN()[axis_]*h;
-    if (mag(end_ - start_) < minZoneCells*h)
+    const scalar length = mag(end_ - start_);
+    if (length < minZoneCells*h)
     {
         FatalIOErrorInFunction(dict)
             << "start " << start_ << " and end " << end_ << " give a zone of "
-            << (mag(end_ - start_) < SMALL ? "zero length" : "length ")
-            << (mag(end_ - start_) < SMALL ? "" : Foam::name(mag(end_ - start_)))
+            << (length < SMALL ? "zero length" : "length ")
+            << (length < SMALL ? "" : Foam::name(length))
             << " along " << axisName << ", shorter than a cell (" << h
             << "): it absorbs nothing" << nl
             << "    start is where the relaxation begins (R = 0), end where"
@@ -154,6 +151,18 @@ bool Foam::functionObjects::relaxationZone::read(const dictionary& dict)
             << " relaxation is complete, usually the wall the waves run"
             << " into (" << hi << ")" << exit(FatalIOError);
     }
+    if (dict.found("box"))
+    {
+        box_ = boundBox(dict.lookup("box"));
+    }
+}
+
+
+void Foam::functionObjects::relaxationZone::readRelaxation
+(
+    const dictionary& dict
+)
+{
     weight_ = weightNames.getOrDefault("weight", dict, EXPONENTIAL);
     exponent_ = dict.getOrDefault<scalar>("exponent", 3.5);
     if (exponent_ <= 0)
@@ -171,11 +180,11 @@ bool Foam::functionObjects::relaxationZone::read(const dictionary& dict)
             << "relaxationTime " << tau_ << " must be positive"
             << exit(FatalIOError);
     }
-    if (dict.found("box"))
-    {
-        box_ = boundBox(dict.lookup("box"));
-    }
+}
 
+
+void Foam::functionObjects::relaxationZone::report() const
+{
     Info<< type() << " " << name() << ": " << weightNames[weight_]
         << " weight from " << start_ << " to " << end_ << " along "
         << vector::componentNames[axis_] << ", target velocity "
@@ -190,6 +199,24 @@ bool Foam::functionObjects::relaxationZone::read(const dictionary& dict)
         Info<< ", relaxation per time step";
     }
     Info<< endl;
+}
+
+
+bool Foam::functionObjects::relaxationZone::read(const dictionary& dict)
+{
+    fvMeshFunctionObject::read(dict);
+
+    dictionaryCheck check(dict, dictionaryCheck::functionObjectKeywords());
+    check.add(keywords());
+    check.warn();
+
+    // timeStart and timeEnd gate the relaxation as for any function object
+    readActiveWindow(dict);
+
+    readAxis(dict);
+    readExtent(dict);
+    readRelaxation(dict);
+    report();
 
     return true;
 }

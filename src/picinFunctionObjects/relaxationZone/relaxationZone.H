@@ -121,6 +121,20 @@ private:
         //- The entries of the dictionary read here
         static wordList keywords();
 
+        //- Read the axis: a solved direction of the grid
+        void readAxis(const dictionary&);
+
+        //- Read start, end and box: a zone of at least minZoneCells
+        //  cells inside the grid
+        void readExtent(const dictionary&);
+
+        //- Read the weight, its exponent, the target velocity, PIC and the
+        //  relaxation time
+        void readRelaxation(const dictionary&);
+
+        //- Print the zone read
+        void report() const;
+
         //- Relative position s in the zone, or -1 outside
         inline scalar zoneCoordinate(const point& x) const;
 

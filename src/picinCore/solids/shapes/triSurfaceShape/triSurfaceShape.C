@@ -58,18 +58,16 @@ void Foam::solidShapes::triSurfaceShape::checkClosed
 }
 
 
-Foam::List<Foam::List<Foam::vector2D>>
-Foam::solidShapes::triSurfaceShape::slice
+void Foam::solidShapes::triSurfaceShape::crossings
 (
     const triSurface& surf,
     const scalar z0,
-    const dictionary& dict
+    List<vector2D>& xp,
+    List<bool>& crosses
 ) const
 {
     const pointField& pts = surf.localPoints();
-    const List<labelledTri>& faces = surf.localFaces();
     const edgeList& edges = surf.edges();
-    const labelListList& fe = surf.faceEdges();
     const label e = axis_;
 
     // The side of each point (a point on the plane counts as below, so
@@ -79,8 +77,8 @@ Foam::solidShapes::triSurfaceShape::slice
 
     // The crossing point of each edge, once, so that the two triangles of
     // an edge give the same point
-    List<vector2D> xp(edges.size());
-    List<bool> crosses(edges.size(), false);
+    xp.setSize(edges.size());
+    crosses = List<bool>(edges.size(), false);
     forAll(edges, edgei)
     {
         const edge& ed = edges[edgei];
@@ -91,11 +89,21 @@ Foam::solidShapes::triSurfaceShape::slice
         xp[edgei] = project(p + t*(q - p));
         crosses[edgei] = true;
     }
+}
 
+
+Foam::List<Foam::labelPair> Foam::solidShapes::triSurfaceShape::joinCrossings
+(
+    const triSurface& surf,
+    const List<bool>& crosses,
+    const dictionary& dict
+) const
+{
     // Each cut triangle joins its two crossing edges; on a closed surface
     // every crossing edge is joined to two others, and the joins form
     // closed outlines (whatever the orientation of the triangles)
-    List<labelPair> adj(edges.size(), labelPair(-1, -1));
+    const labelListList& fe = surf.faceEdges();
+    List<labelPair> adj(crosses.size(), labelPair(-1, -1));
     auto join = [&](const label a, const label b) -> bool
     {
         if (adj[a].first() < 0) adj[a].first() = b;
@@ -103,7 +111,7 @@ Foam::solidShapes::triSurfaceShape::slice
         else return false;
         return true;
     };
-    forAll(faces, facei)
+    forAll(fe, facei)
     {
         label e1 = -1, e2 = -1;
         for (const label edgei : fe[facei])
@@ -118,13 +126,25 @@ Foam::solidShapes::triSurfaceShape::slice
             FatalIOErrorInFunction(dict)
                 << "solid " << name_ << ": the surface is not a closed"
                 << " manifold where the mesh's mid-plane cuts it, near "
-                << pts[edges[e1].start()] << exit(FatalIOError);
+                << surf.localPoints()[surf.edges()[e1].start()]
+                << exit(FatalIOError);
         }
     }
+    return adj;
+}
 
-    // Walk the outlines
+
+Foam::DynamicList<Foam::List<Foam::vector2D>>
+Foam::solidShapes::triSurfaceShape::walkOutlines
+(
+    const List<vector2D>& xp,
+    const List<bool>& crosses,
+    const List<labelPair>& adj,
+    const dictionary& dict
+) const
+{
     DynamicList<List<vector2D>> loops;
-    List<bool> used(edges.size(), false);
+    List<bool> used(adj.size(), false);
     forAll(adj, start)
     {
         if (!crosses[start] || used[start]) continue;
@@ -149,7 +169,15 @@ Foam::solidShapes::triSurfaceShape::slice
         }
         if (loop.size() >= 3) loops.append(loop);
     }
+    return loops;
+}
 
+
+void Foam::solidShapes::triSurfaceShape::orientOutlines
+(
+    UList<List<vector2D>>& loops
+)
+{
     // Outer outlines counter-clockwise, holes (inside an odd number of
     // other outlines) clockwise
     forAll(loops, li)
@@ -171,6 +199,23 @@ Foam::solidShapes::triSurfaceShape::slice
             L.transfer(r);
         }
     }
+}
+
+
+Foam::List<Foam::List<Foam::vector2D>>
+Foam::solidShapes::triSurfaceShape::slice
+(
+    const triSurface& surf,
+    const scalar z0,
+    const dictionary& dict
+) const
+{
+    List<vector2D> xp;
+    List<bool> crosses;
+    crossings(surf, z0, xp, crosses);
+    const List<labelPair> adj = joinCrossings(surf, crosses, dict);
+    DynamicList<List<vector2D>> loops = walkOutlines(xp, crosses, adj, dict);
+    orientOutlines(loops);
     return List<List<vector2D>>(std::move(loops));
 }
 

@@ -121,6 +121,38 @@ class triSurfaceShape
         //- FatalIOError naming dict unless every edge has two triangles
         void checkClosed(const triSurface& surf, const dictionary& dict) const;
 
+        //- The crossing point (projected) of each edge of surf that
+        //  crosses the plane x_e = z0, and which edges cross
+        void crossings
+        (
+            const triSurface& surf,
+            const scalar z0,
+            List<vector2D>& xp,
+            List<bool>& crosses
+        ) const;
+
+        //- The two crossing edges each crossing edge is joined to through
+        //  its cut triangles; FatalIOError naming dict unless two
+        List<labelPair> joinCrossings
+        (
+            const triSurface& surf,
+            const List<bool>& crosses,
+            const dictionary& dict
+        ) const;
+
+        //- The closed outlines the joins form; FatalIOError naming dict
+        //  for an open one
+        DynamicList<List<vector2D>> walkOutlines
+        (
+            const List<vector2D>& xp,
+            const List<bool>& crosses,
+            const List<labelPair>& adj,
+            const dictionary& dict
+        ) const;
+
+        //- Outer outlines counter-clockwise, holes clockwise
+        static void orientOutlines(UList<List<vector2D>>& loops);
+
         //- The loops of the surface's section by the plane x_e = z0
         List<List<vector2D>> slice
         (

@@ -424,11 +424,14 @@ def main(argv=None):
            "Written by `validation/Allrun -%s` (validation/scripts/report.py) "
            "from the runs under validation/results/%s/. Each case runs "
            "picinFoam and its interFoam twin at the resolutions listed, "
-           "each run serially (one process, one core), on a machine shared "
+           "each run serially (one process, one core) unless its row gives "
+           "`processes`, on a machine shared "
            "with other work (other runs among it): wall times are whole runs (meshing, set-up and "
            "solver); the CPU time (user + system of the run's processes) is "
            "less sensitive to the load." % (a.mode, a.mode), ""]
     runs = [x for c in cases for x in c["runs"]]
+    parallel = ["%s %s %s on %d processes" % (c["name"], x["solver"], x["label"], num(x, "processes"))
+                for c in cases for x in c["runs"] if num(x, "processes") > 1]
     stamps = sorted(x[k] for x in runs for k in ("finishedAt", "lastFinishedAt")
                     if k in x)
     commits = sorted(set(c for x in runs if x.get("commit")
@@ -451,9 +454,11 @@ def main(argv=None):
                        for x in c["runs"] if x["draws"] > 1))
     loads = [num(x, "loadAverage") for x in runs if np.isfinite(num(x, "loadAverage"))]
     out += ["## All runs", "",
-            "%d runs, each on one core: %.0f s wall (%.1f min), %.0f s CPU "
+            "%d runs, %s: %.0f s wall (%.1f min), %.0f s CPU "
             "(%.1f min) in all%s." % (
-                n_runs, total_wall, total_wall / 60, total_cpu, total_cpu / 60,
+                n_runs, "each on one core but " + ", ".join(parallel)
+                if parallel else "each on one core",
+                total_wall, total_wall / 60, total_cpu, total_cpu / 60,
                 "; the machine's load average (1 min) at the runs' ends %.1f-%.1f on "
                 "%d cores: the other work on it stretches the wall times"
                 % (min(loads), max(loads), os.cpu_count()) if loads else ""), ""]

@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The `draws` check of applications/test/validationReport/Alltest:
 validation/scripts/report.py on made-up results (two solvers, two
-resolutions, picinFoam with two and three draws).
+resolutions, picinFoam with two and three draws, interFoam's finer run on
+two processes).
 
     checks.py TOP RUNDIR
 """
@@ -22,6 +23,8 @@ RUNS = [
     ("picinFoam", "2.seed2", 110.0, 8.0),
     ("interFoam", "1", 50.0, 9.0), ("interFoam", "2", 1000.0, 3.0),
 ]
+# The run on two processes (the others serial)
+PARALLEL = ("interFoam", "2")
 # The ratio is printed to 3 digits
 RATIO_TOL = 5e-3
 
@@ -41,6 +44,8 @@ def write_case(results):
             f.write("wallTime %g\ncpuTime %g\nsteps 100\nsimTime 1\ncells 10\n"
                     "commit abc%s\nfinishedAt 2026-01-01T00:00Z\nerror %g\n"
                     % (wall, 0.9 * wall, len(name), error))
+            if (solver, name) == PARALLEL:
+                f.write("processes 2\n")
 
 
 def expected_ratio():
@@ -94,7 +99,8 @@ def main(top, run):
                   % (k[0], k[1], got[10] if got else "no row", got[7] if got else "",
                      err, wall))
             rc = 1
-    m = re.search(r"(\d+) runs, each on one core: (\d+) s wall", text)
+    m = re.search(r"(\d+) runs, each on one core but synthetic interFoam fine "
+                  r"on 2 processes: (\d+) s wall", text)
     total = sum(x[2] for x in RUNS)
     if not m or int(m.group(1)) != len(RUNS) or abs(int(m.group(2)) - total) > 0.5:
         print("FAIL: draws: totals '%s', expected %d runs, %.0f s"
@@ -111,7 +117,8 @@ def main(top, run):
         rc = 1
     if rc == 0:
         print("PASS: draws: means, sample sd and counts of 2 and 3 draws, %d runs "
-              "%.0f s in all, equal-error ratio %s (expected %.4g)"
+              "%.0f s in all (the one on 2 processes named), equal-error ratio %s "
+              "(expected %.4g)"
               % (len(RUNS), total, m.group(1), ratio))
     return rc
 

@@ -172,12 +172,9 @@ void timeLookups
     wallSeconds = wall.elapsedTime();
 }
 
-} // End anonymous namespace
 
-
-// * * * * * * * * * * * * * * * * Main Program  * * * * * * * * * * * * * * //
-
-int main(int argc, char *argv[])
+//- Add the options of this test
+void addOptions()
 {
     argList::addNote
     (
@@ -227,6 +224,674 @@ int main(int argc, char *argv[])
         "N",
         "Benchmark: minimum number of loops over the points (default 1)"
     );
+}
+
+
+//- Construct the grid; a refusal is reported (null pointer), not a crash
+autoPtr<uniformGrid> constructGrid(const fvMesh& mesh)
+{
+    autoPtr<uniformGrid> gridPtr;
+    const bool prevThrow = FatalError.throwExceptions();
+    try
+    {
+        gridPtr.reset(new uniformGrid(mesh));
+    }
+    catch (const Foam::error& err)
+    {
+        Info<< nl << "uniformGrid refused the mesh:" << nl
+            << err << nl << endl;
+    }
+    FatalError.throwExceptions(prevThrow);
+    return gridPtr;
+}
+
+
+//- The grid box (origin, spacing, counts) against the mesh bounds
+void checkGridBox(const uniformGrid& grid, const boundBox& bb, const scalar tol)
+{
+    const vector& h = grid.spacing();
+    OStringStream os;
+    const scalar eMin = errInH(grid.origin(), bb.min(), h);
+    const point hi(grid.origin() + cmptMultiply(vector(grid.globalN()), h));
+    const scalar eMax = errInH(hi, bb.max(), h);
+    const bool ok =
+        eMin < tol && eMax < tol
+     && grid.globalN() == grid.n()
+     && grid.offset() == labelVector::zero
+     && errInH(grid.localOrigin(), grid.origin(), h) < tol;
+    os  << "grid box matches mesh bounds (origin " << grid.origin()
+        << " spacing " << h << " cells " << grid.globalN()
+        << ", errors " << eMin << " " << eMax << " h)";
+    check(ok, os.str());
+}
+
+
+//- 2D/3D and the empty direction against the mesh's solutionD()
+void checkDimensions(const fvMesh& mesh, const uniformGrid& grid)
+{
+    const Vector<label>& solD = mesh.solutionD();
+    bool ok = true;
+    label nSolved = 0;
+    for (direction d = 0; d < 3; ++d)
+    {
+        ok = ok && (grid.solved(d) == (solD[d] == 1));
+        if (solD[d] == 1) ++nSolved;
+    }
+    ok = ok && grid.nDim() == nSolved;
+    if (grid.emptyDir() >= 0)
+    {
+        const direction e = grid.emptyDir();
+        ok = ok && !grid.solved(e) && grid.n()[e] == 1;
+    }
+    OStringStream os;
+    os  << "solved directions " << grid.nDim() << "D agree with"
+        << " mesh.solutionD() " << solD;
+    check(ok, os.str());
+}
+
+
+//- The empty direction against the one given with -emptyDir
+void checkEmptyDir(const word& expected, const uniformGrid& grid)
+{
+    label expDir = -2;
+    if (expected == "none") expDir = -1;
+    else if (expected == "x") expDir = 0;
+    else if (expected == "y") expDir = 1;
+    else if (expected == "z") expDir = 2;
+    else
+    {
+        FatalErrorInFunction
+            << "-emptyDir " << expected << ": expected x, y, z or none"
+            << exit(FatalError);
+    }
+    const word found
+    (
+        grid.emptyDir() < 0 ? word("none") : word(dirNames[grid.emptyDir()])
+    );
+    OStringStream os;
+    os  << "empty direction " << found << " (expected " << expected
+        << "), " << grid.nDim() << "D (expected "
+        << (expDir < 0 ? 3 : 2) << "D)";
+    check
+    (
+        grid.emptyDir() == expDir && grid.nDim() == (expDir < 0 ? 3 : 2),
+        os.str()
+    );
+}
+
+
+//- Cell label -> (i,j,k) -> index -> cell label round trips, cell centres
+//  and volumes
+void checkCells(const fvMesh& mesh, const uniformGrid& grid, const scalar tol)
+{
+    const vector& h = grid.spacing();
+    const vectorField& C = mesh.cellCentres();
+    const scalarField& V = mesh.V();
+
+    label nBad = 0;
+    label firstBad = -1;
+    scalar maxErrC = 0;
+    scalar maxErrV = 0;
+    forAll(C, celli)
+    {
+        const label idx = grid.cellIndex(celli);
+        const labelVector c(grid.cellIJK(celli));
+        const bool ok =
+            idx >= 0 && idx < grid.nIndex()
+         && grid.inBox(c)
+         && grid.index(c) == idx
+         && grid.index(c.x(), c.y(), c.z()) == idx
+         && grid.ijk(idx) == c
+         && grid.cellLabel(idx) == celli
+         && grid.cellLabel(c) == celli
+         && grid.whichIJK(C[celli]) == c;
+        if (!ok)
+        {
+            if (firstBad < 0) firstBad = celli;
+            ++nBad;
+        }
+        maxErrC = max(maxErrC, errInH(grid.cellCentre(c), C[celli], h));
+        maxErrV = max
+        (
+            maxErrV,
+            mag(V[celli] - grid.cellVolume())/grid.cellVolume()
+        );
+    }
+    {
+        OStringStream os;
+        os  << "cell label -> ijk -> index -> cell label round trip ("
+            << mesh.nCells() << " cells, " << nBad << " bad";
+        if (firstBad >= 0) os << ", first " << firstBad;
+        os  << ")";
+        check(nBad == 0, os.str());
+    }
+    {
+        OStringStream os;
+        os  << "cell centres from ijk equal mesh C (max error "
+            << maxErrC << " h, tolerance " << tol << " h)";
+        check(maxErrC <= tol, os.str());
+    }
+    {
+        OStringStream os;
+        os  << "cell volumes equal h.x h.y h.z (max relative error "
+            << maxErrV << ")";
+        check(maxErrV <= tol, os.str());
+    }
+}
+
+
+//- The structured cell map holds exactly the mesh cells
+void checkCellMap(const fvMesh& mesh, const uniformGrid& grid)
+{
+    label nMapped = 0;
+    label nBadMap = 0;
+    for (label idx = 0; idx < grid.nIndex(); ++idx)
+    {
+        const label celli = grid.cellLabel(idx);
+        if (celli < 0) continue;
+        ++nMapped;
+        if
+        (
+            celli >= mesh.nCells()
+         || grid.cellIndex(celli) != idx
+         || grid.index(grid.ijk(idx)) != idx
+        )
+        {
+            ++nBadMap;
+        }
+    }
+    OStringStream os;
+    os  << "structured cell map: " << nMapped << " of " << grid.nIndex()
+        << " indices hold a cell, " << mesh.nCells() << " cells in mesh, "
+        << nBadMap << " bad";
+    check
+    (
+        nMapped == mesh.nCells()
+     && nBadMap == 0
+     && grid.cellLabels().size() == grid.nIndex(),
+        os.str()
+    );
+}
+
+
+//- The faces of the empty patches
+bitSet emptyPatchFaces(const fvMesh& mesh)
+{
+    bitSet isEmptyFace(mesh.nFaces());
+    const polyBoundaryMesh& pbm = mesh.boundaryMesh();
+    forAll(pbm, patchi)
+    {
+        const polyPatch& pp = pbm[patchi];
+        if (isA<emptyPolyPatch>(pp))
+        {
+            forAll(pp, i)
+            {
+                isEmptyFace.set(pp.start() + i);
+            }
+        }
+    }
+    return isEmptyFace;
+}
+
+
+//- Number of mesh faces normal to each direction, by their area vectors,
+//  empty-patch faces left out
+labelVector facesNormalTo(const fvMesh& mesh, const bitSet& isEmptyFace)
+{
+    const vectorField& Sf = mesh.faceAreas();
+    labelVector nNormal(Zero);
+    forAll(Sf, facei)
+    {
+        if (!isEmptyFace[facei])
+        {
+            nNormal[findMax(cmptMag(Sf[facei]))]++;
+        }
+    }
+    return nNormal;
+}
+
+
+//- Face directions: -1 exactly on the empty-patch faces
+void checkFaceDirections(const uniformGrid& grid, const bitSet& isEmptyFace)
+{
+    label nBadDir = 0;
+    forAll(isEmptyFace, facei)
+    {
+        const label d = grid.faceDir(facei);
+        if (isEmptyFace[facei] ? d != -1 : (d < 0 || !grid.solved(d)))
+        {
+            ++nBadDir;
+        }
+    }
+    OStringStream os;
+    os  << "face directions: -1 exactly on the " << isEmptyFace.count()
+        << " empty-patch faces, a solved direction elsewhere ("
+        << nBadDir << " bad)";
+    check(nBadDir == 0, os.str());
+}
+
+
+//- Counts of the mesh face -> structured face checks of one direction
+struct faceCounts
+{
+    label nFaces = 0;
+    label nBadTrip = 0;
+    label nBadCells = 0;
+    label nBadArea = 0;
+    label firstBad = -1;
+    scalar maxErrCf = 0;
+};
+
+
+//- Are the owner and neighbour of a face the structured cells on its low
+//  (c - ed) and high (c) side?
+bool faceCellsAgree
+(
+    const fvMesh& mesh,
+    const uniformGrid& grid,
+    const label facei,
+    const labelVector& c,
+    const labelVector& ed
+)
+{
+    const label own = mesh.faceOwner()[facei];
+    const label cLo = grid.cellLabel(c - ed);
+    const label cHi = grid.cellLabel(c);
+    if (mesh.isInternalFace(facei))
+    {
+        const label nei = mesh.faceNeighbour()[facei];
+        return
+            cLo >= 0 && cHi >= 0
+         && ((own == cLo && nei == cHi) || (own == cHi && nei == cLo));
+    }
+    return (own == cLo && cHi == -1) || (own == cHi && cLo == -1);
+}
+
+
+//- Mesh face -> structured face -> mesh face round trips of the faces normal
+//  to d, their centres, areas and cells
+faceCounts meshToGridFaces
+(
+    const fvMesh& mesh,
+    const uniformGrid& grid,
+    const direction d,
+    const scalar tol
+)
+{
+    const vector& h = grid.spacing();
+    const vectorField& Cf = mesh.faceCentres();
+    const vectorField& Sf = mesh.faceAreas();
+    const labelVector ed(unitIJK(d));
+    const scalar faceArea = grid.cellVolume()/h[d];
+    const labelList& faceLabels = grid.faceLabels(d);
+    const labelVector nf(grid.nFaces(d));
+
+    faceCounts fc;
+    forAll(Cf, facei)
+    {
+        if (grid.faceDir(facei) != label(d)) continue;
+        ++fc.nFaces;
+
+        const label idx = grid.faceIndexOf(facei);
+        const labelVector c(grid.faceIJK(d, idx));
+        const bool inFaceBox =
+            c.x() >= 0 && c.x() < nf.x()
+         && c.y() >= 0 && c.y() < nf.y()
+         && c.z() >= 0 && c.z() < nf.z();
+        if
+        (
+            idx < 0 || idx >= grid.nFaceIndex(d)
+         || !inFaceBox
+         || grid.faceIndex(d, c) != idx
+         || grid.faceIndex(d, c.x(), c.y(), c.z()) != idx
+         || faceLabels[idx] != facei
+        )
+        {
+            ++fc.nBadTrip;
+            if (fc.firstBad < 0) fc.firstBad = facei;
+            continue;
+        }
+
+        fc.maxErrCf = max
+        (
+            fc.maxErrCf,
+            errInH(grid.faceCentre(d, c), Cf[facei], h)
+        );
+
+        if
+        (
+            mag(mag(Sf[facei]) - faceArea) > tol*faceArea
+         || mag(Sf[facei][d]) < (1 - tol)*mag(Sf[facei])
+        )
+        {
+            ++fc.nBadArea;
+        }
+
+        if (!faceCellsAgree(mesh, grid, facei, c, ed))
+        {
+            ++fc.nBadCells;
+        }
+    }
+    return fc;
+}
+
+
+//- Structured face -> mesh face of the faces normal to d; a face exists
+//  where a cell is on at least one side of it
+void gridToMeshFaces
+(
+    const fvMesh& mesh,
+    const uniformGrid& grid,
+    const direction d,
+    label& nMapped,
+    label& nBadMap,
+    label& nMissing
+)
+{
+    const labelVector ed(unitIJK(d));
+    const labelList& faceLabels = grid.faceLabels(d);
+    nMapped = 0;
+    nBadMap = 0;
+    nMissing = 0;
+    forAll(faceLabels, idx)
+    {
+        const labelVector c(grid.faceIJK(d, idx));
+        const bool cellNext =
+            grid.cellLabel(c - ed) >= 0 || grid.cellLabel(c) >= 0;
+        const label facei = faceLabels[idx];
+        if (facei < 0)
+        {
+            if (cellNext) ++nMissing;
+            continue;
+        }
+        ++nMapped;
+        if
+        (
+            facei >= mesh.nFaces()
+         || grid.faceDir(facei) != label(d)
+         || grid.faceIndexOf(facei) != idx
+         || !cellNext
+        )
+        {
+            ++nBadMap;
+        }
+    }
+}
+
+
+//- All checks of the faces normal to the solved direction d, given the
+//  number of mesh faces normal to it; returns the number of mapped faces
+label checkFacesNormalTo
+(
+    const fvMesh& mesh,
+    const uniformGrid& grid,
+    const direction d,
+    const label nNormal,
+    const scalar tol
+)
+{
+    const faceCounts fc(meshToGridFaces(mesh, grid, d, tol));
+    label nMapped, nBadMap, nMissing;
+    gridToMeshFaces(mesh, grid, d, nMapped, nBadMap, nMissing);
+
+    const word dn(dirNames[d]);
+    {
+        OStringStream os;
+        os  << "faces normal to " << dn << ": face label -> index -> "
+            << "faceIJK -> face label round trip (" << fc.nFaces
+            << " faces, " << fc.nBadTrip << " bad";
+        if (fc.firstBad >= 0) os << ", first " << fc.firstBad;
+        os  << ")";
+        check(fc.nBadTrip == 0, os.str());
+    }
+    {
+        OStringStream os;
+        os  << "faces normal to " << dn << ": faceCentre equals mesh"
+            << " Cf (max error " << fc.maxErrCf << " h), areas and"
+            << " normals (" << fc.nBadArea << " bad)";
+        check(fc.maxErrCf <= tol && fc.nBadArea == 0, os.str());
+    }
+    {
+        OStringStream os;
+        os  << "faces normal to " << dn << ": owner/neighbour are the"
+            << " structured cells on either side (" << fc.nBadCells
+            << " bad)";
+        check(fc.nBadCells == 0, os.str());
+    }
+    {
+        OStringStream os;
+        os  << "faces normal to " << dn << ": structured map holds "
+            << nMapped << " faces of " << grid.nFaceIndex(d)
+            << " indices, " << nNormal << " mesh faces normal to "
+            << dn << " (" << nBadMap << " bad, " << nMissing
+            << " missing next to a cell)";
+        check
+        (
+            nMapped == fc.nFaces && nMapped == nNormal
+         && nBadMap == 0 && nMissing == 0,
+            os.str()
+        );
+    }
+    return nMapped;
+}
+
+
+//- For every solved direction the face addressing against the mesh; no
+//  structured faces normal to the empty direction
+void checkFaces(const fvMesh& mesh, const uniformGrid& grid, const scalar tol)
+{
+    const bitSet isEmptyFace(emptyPatchFaces(mesh));
+    const label nEmptyFaces = isEmptyFace.count();
+    const labelVector nNormal(facesNormalTo(mesh, isEmptyFace));
+
+    checkFaceDirections(grid, isEmptyFace);
+
+    label nMappedAll = 0;
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (grid.solved(d))
+        {
+            nMappedAll += checkFacesNormalTo(mesh, grid, d, nNormal[d], tol);
+        }
+        else
+        {
+            check
+            (
+                grid.faceLabels(d).empty(),
+                std::string("no structured faces normal to the empty ")
+              + "direction " + dirNames[d]
+            );
+        }
+    }
+
+    OStringStream os;
+    os  << "mapped faces " << nMappedAll << " = mesh faces "
+        << mesh.nFaces() << " - empty faces " << nEmptyFaces;
+    check(nMappedAll == mesh.nFaces() - nEmptyFaces, os.str());
+}
+
+
+//- findCell against fvMesh::findCell on points in the bounding box; points
+//  within tol of a grid plane may fall either side
+void checkFindCellInside
+(
+    const fvMesh& mesh,
+    const uniformGrid& grid,
+    const pointField& pts,
+    const scalar tol,
+    const label seed
+)
+{
+    label nInside = 0;
+    label nMismatch = 0;
+    label nAmbiguous = 0;
+    label nBadIJK = 0;
+    forAll(pts, i)
+    {
+        const label cm = mesh.findCell(pts[i]);
+        const label cg = grid.findCell(pts[i]);
+        if (cm >= 0) ++nInside;
+        if (cm != cg)
+        {
+            if (nearGridPlane(grid, pts[i], tol))
+            {
+                ++nAmbiguous;
+            }
+            else
+            {
+                if (nMismatch < 5)
+                {
+                    Info<< "    mismatch at " << pts[i] << ": fvMesh "
+                        << cm << " uniformGrid " << cg << endl;
+                }
+                ++nMismatch;
+            }
+        }
+        if (cg >= 0 && grid.cellLabel(grid.whichIJK(pts[i])) != cg)
+        {
+            ++nBadIJK;
+        }
+    }
+    OStringStream os;
+    os  << "findCell agrees with fvMesh::findCell on " << pts.size()
+        << " random points in the bounding box (" << nInside
+        << " inside cells, " << nMismatch << " mismatches, "
+        << nAmbiguous << " on faces, seed " << seed << ")";
+    check(nMismatch == 0 && nBadIJK == 0 && nInside > 0, os.str());
+}
+
+
+//- findCell on points of a box 20% larger in every direction: outside the
+//  mesh both must give -1
+void checkFindCellOutside
+(
+    const fvMesh& mesh,
+    const uniformGrid& grid,
+    Random& rnd,
+    const label nPoints,
+    const scalar tol
+)
+{
+    const boundBox& bb = mesh.bounds();
+    const vector ext(0.2*bb.span());
+    const point lo(bb.min() - ext);
+    const vector span(bb.span() + 2*ext);
+    const label nOut = max(label(1000), nPoints/10);
+    label nOutside = 0;
+    label nMismatch = 0;
+    for (label i = 0; i < nOut; ++i)
+    {
+        const point p(lo + cmptMultiply(rnd.sample01<vector>(), span));
+        const label cm = mesh.findCell(p);
+        const label cg = grid.findCell(p);
+        if (cm < 0) ++nOutside;
+        if (cm != cg && !nearGridPlane(grid, p, tol)) ++nMismatch;
+    }
+    OStringStream os;
+    os  << "findCell agrees with fvMesh::findCell on " << nOut
+        << " points of a box 20% larger (" << nOutside
+        << " outside the mesh, " << nMismatch << " mismatches)";
+    check(nMismatch == 0 && nOutside > 0, os.str());
+}
+
+
+//- Build the octree of fvMesh::findCell (it is built on first use) and
+//  report its construction time and shape: the cells per leaf decide the
+//  cost of a lookup
+void reportCellTree(fvMesh& mesh)
+{
+    mesh.clearOut();
+    cpuTime cpu;
+    clockTime wall;
+    (void)mesh.cellTree();
+    (void)mesh.tetBasePtIs();
+    const double tc = cpu.elapsedCpuTime();
+    const double tw = wall.elapsedTime();
+    Info<< "benchmark: fvMesh cellTree construction cpu " << tc
+        << " s wall " << tw << " s" << endl;
+
+    const labelListList& leaves = mesh.cellTree().contents();
+    label nLeaves = 0;
+    label nEntries = 0;
+    label maxLeaf = 0;
+    forAll(leaves, leafi)
+    {
+        if (leaves[leafi].empty()) continue;
+        ++nLeaves;
+        nEntries += leaves[leafi].size();
+        maxLeaf = max(maxLeaf, leaves[leafi].size());
+    }
+    Info<< "benchmark: fvMesh cellTree "
+        << mesh.cellTree().nodes().size() << " nodes, " << nLeaves
+        << " non-empty leaves, cells per leaf mean "
+        << scalar(nEntries)/max(nLeaves, label(1))
+        << " max " << maxLeaf << ", duplicity "
+        << scalar(nEntries)/mesh.nCells() << endl;
+}
+
+
+//- Time both findCell methods on the same points and print their speed
+//  ratio (reported, not a pass/fail timing); their checksums must agree
+void benchmark
+(
+    const argList& args,
+    fvMesh& mesh,
+    const uniformGrid& grid,
+    const pointField& pts
+)
+{
+    const scalar minTime = args.getOrDefault<scalar>("benchTime", 1.0);
+    const label minLoops = args.getOrDefault<label>("repeat", 1);
+
+    Info<< nl << "benchmark: " << pts.size() << " points, "
+        << mesh.nCells() << " cells, " << grid.nDim() << "D" << endl;
+
+    // Keep the octree's construction out of the lookups
+    reportCellTree(mesh);
+
+    label nLoopsM, nLoopsG, sumM, sumG;
+    double cpuM, wallM, cpuG, wallG;
+    timeLookups
+    (
+        meshLookup{mesh}, pts, minLoops, minTime,
+        nLoopsM, cpuM, wallM, sumM
+    );
+    timeLookups
+    (
+        gridLookup{grid}, pts, minLoops, minTime,
+        nLoopsG, cpuG, wallG, sumG
+    );
+
+    const double nM = double(nLoopsM)*pts.size();
+    const double nG = double(nLoopsG)*pts.size();
+    const double perM = cpuM/nM;
+    const double perG = cpuG/nG;
+
+    Info<< "benchmark: fvMesh::findCell      loops " << nLoopsM
+        << " cpu " << cpuM << " s wall " << wallM << " s, "
+        << 1e9*perM << " ns/lookup (cpu), "
+        << 1e9*wallM/nM << " ns/lookup (wall)" << nl
+        << "benchmark: uniformGrid::findCell loops " << nLoopsG
+        << " cpu " << cpuG << " s wall " << wallG << " s, "
+        << 1e9*perG << " ns/lookup (cpu), "
+        << 1e9*wallG/nG << " ns/lookup (wall)" << nl
+        << "benchmark: speed ratio " << perM/perG << " (cpu), "
+        << (wallM/nM)/(wallG/nG) << " (wall)" << endl;
+
+    OStringStream os;
+    os  << "benchmark lookups give the same cells (checksums " << sumM
+        << " " << sumG << ")";
+    check(sumM == sumG, os.str());
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Main Program  * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    addOptions();
 
     #include "setRootCase.H"
     #include "createTime.H"
@@ -236,563 +901,46 @@ int main(int argc, char *argv[])
     const label seed = args.getOrDefault<label>("seed", 1234);
     const scalar tol = args.getOrDefault<scalar>("tol", 1e-9);
 
-    // Construct; a refusal is reported, not a crash
-    autoPtr<uniformGrid> gridPtr;
-    {
-        const bool prevThrow = FatalError.throwExceptions();
-        try
-        {
-            gridPtr.reset(new uniformGrid(mesh));
-        }
-        catch (const Foam::error& err)
-        {
-            Info<< nl << "uniformGrid refused the mesh:" << nl
-                << err << nl << endl;
-        }
-        FatalError.throwExceptions(prevThrow);
-    }
+    const autoPtr<uniformGrid> gridPtr(constructGrid(mesh));
     if (!check(gridPtr.valid(), "construct uniformGrid"))
     {
         return finish();
     }
     const uniformGrid& grid = *gridPtr;
-
-    const vector& h = grid.spacing();
-    const labelVector& n = grid.n();
     const boundBox& bb = mesh.bounds();
 
     Info<< nl << "Mesh: " << mesh.nCells() << " cells, " << mesh.nFaces()
         << " faces, bounds " << bb << nl
-        << "Grid: origin " << grid.origin() << " spacing " << h
-        << " cells " << grid.globalN() << " (local " << n << " at "
+        << "Grid: origin " << grid.origin() << " spacing " << grid.spacing()
+        << " cells " << grid.globalN() << " (local " << grid.n() << " at "
         << grid.offset() << "), " << grid.nDim() << "D, empty direction "
         << (grid.emptyDir() < 0 ? "none" : dirNames[grid.emptyDir()])
         << nl << endl;
 
-
-    // Grid box ---------------------------------------------------------------
-    {
-        OStringStream os;
-        const scalar eMin = errInH(grid.origin(), bb.min(), h);
-        const point hi(grid.origin() + cmptMultiply(vector(grid.globalN()), h));
-        const scalar eMax = errInH(hi, bb.max(), h);
-        const bool ok =
-            eMin < tol && eMax < tol
-         && grid.globalN() == n
-         && grid.offset() == labelVector::zero
-         && errInH(grid.localOrigin(), grid.origin(), h) < tol;
-        os  << "grid box matches mesh bounds (origin " << grid.origin()
-            << " spacing " << h << " cells " << grid.globalN()
-            << ", errors " << eMin << " " << eMax << " h)";
-        check(ok, os.str());
-    }
-
-
-    // 2D/3D and empty direction ----------------------------------------------
-    {
-        const Vector<label>& solD = mesh.solutionD();
-        bool ok = true;
-        label nSolved = 0;
-        for (direction d = 0; d < 3; ++d)
-        {
-            ok = ok && (grid.solved(d) == (solD[d] == 1));
-            if (solD[d] == 1) ++nSolved;
-        }
-        ok = ok && grid.nDim() == nSolved;
-        if (grid.emptyDir() >= 0)
-        {
-            ok = ok && !grid.solved(grid.emptyDir()) && n[grid.emptyDir()] == 1;
-        }
-        OStringStream os;
-        os  << "solved directions " << grid.nDim() << "D agree with"
-            << " mesh.solutionD() " << solD;
-        check(ok, os.str());
-    }
-
+    checkGridBox(grid, bb, tol);
+    checkDimensions(mesh, grid);
     if (args.found("emptyDir"))
     {
-        const word expected(args.get<word>("emptyDir"));
-        label expDir = -2;
-        if (expected == "none") expDir = -1;
-        else if (expected == "x") expDir = 0;
-        else if (expected == "y") expDir = 1;
-        else if (expected == "z") expDir = 2;
-        else
-        {
-            FatalErrorInFunction
-                << "-emptyDir " << expected << ": expected x, y, z or none"
-                << exit(FatalError);
-        }
-        const word found
-        (
-            grid.emptyDir() < 0 ? word("none") : word(dirNames[grid.emptyDir()])
-        );
-        OStringStream os;
-        os  << "empty direction " << found << " (expected " << expected
-            << "), " << grid.nDim() << "D (expected "
-            << (expDir < 0 ? 3 : 2) << "D)";
-        check
-        (
-            grid.emptyDir() == expDir && grid.nDim() == (expDir < 0 ? 3 : 2),
-            os.str()
-        );
+        checkEmptyDir(args.get<word>("emptyDir"), grid);
     }
+    checkCells(mesh, grid, tol);
+    checkCellMap(mesh, grid);
+    checkFaces(mesh, grid, tol);
 
-
-    // Cells ------------------------------------------------------------------
-    {
-        const vectorField& C = mesh.cellCentres();
-        const scalarField& V = mesh.V();
-
-        label nBad = 0;
-        label firstBad = -1;
-        scalar maxErrC = 0;
-        scalar maxErrV = 0;
-        forAll(C, celli)
-        {
-            const label idx = grid.cellIndex(celli);
-            const labelVector c(grid.cellIJK(celli));
-            const bool ok =
-                idx >= 0 && idx < grid.nIndex()
-             && grid.inBox(c)
-             && grid.index(c) == idx
-             && grid.index(c.x(), c.y(), c.z()) == idx
-             && grid.ijk(idx) == c
-             && grid.cellLabel(idx) == celli
-             && grid.cellLabel(c) == celli
-             && grid.whichIJK(C[celli]) == c;
-            if (!ok)
-            {
-                if (firstBad < 0) firstBad = celli;
-                ++nBad;
-            }
-            maxErrC = max(maxErrC, errInH(grid.cellCentre(c), C[celli], h));
-            maxErrV = max
-            (
-                maxErrV,
-                mag(V[celli] - grid.cellVolume())/grid.cellVolume()
-            );
-        }
-        {
-            OStringStream os;
-            os  << "cell label -> ijk -> index -> cell label round trip ("
-                << mesh.nCells() << " cells, " << nBad << " bad";
-            if (firstBad >= 0) os << ", first " << firstBad;
-            os  << ")";
-            check(nBad == 0, os.str());
-        }
-        {
-            OStringStream os;
-            os  << "cell centres from ijk equal mesh C (max error "
-                << maxErrC << " h, tolerance " << tol << " h)";
-            check(maxErrC <= tol, os.str());
-        }
-        {
-            OStringStream os;
-            os  << "cell volumes equal h.x h.y h.z (max relative error "
-                << maxErrV << ")";
-            check(maxErrV <= tol, os.str());
-        }
-
-        // The structured map holds exactly the mesh cells
-        label nMapped = 0;
-        label nBadMap = 0;
-        for (label idx = 0; idx < grid.nIndex(); ++idx)
-        {
-            const label celli = grid.cellLabel(idx);
-            if (celli < 0) continue;
-            ++nMapped;
-            if
-            (
-                celli >= mesh.nCells()
-             || grid.cellIndex(celli) != idx
-             || grid.index(grid.ijk(idx)) != idx
-            )
-            {
-                ++nBadMap;
-            }
-        }
-        OStringStream os;
-        os  << "structured cell map: " << nMapped << " of " << grid.nIndex()
-            << " indices hold a cell, " << mesh.nCells() << " cells in mesh, "
-            << nBadMap << " bad";
-        check
-        (
-            nMapped == mesh.nCells()
-         && nBadMap == 0
-         && grid.cellLabels().size() == grid.nIndex(),
-            os.str()
-        );
-    }
-
-
-    // Faces ------------------------------------------------------------------
-    {
-        const vectorField& Cf = mesh.faceCentres();
-        const vectorField& Sf = mesh.faceAreas();
-        const labelList& own = mesh.faceOwner();
-        const labelList& nei = mesh.faceNeighbour();
-        const polyBoundaryMesh& pbm = mesh.boundaryMesh();
-
-        // Faces of empty patches
-        bitSet isEmptyFace(mesh.nFaces());
-        label nEmptyFaces = 0;
-        forAll(pbm, patchi)
-        {
-            const polyPatch& pp = pbm[patchi];
-            if (isA<emptyPolyPatch>(pp))
-            {
-                forAll(pp, i)
-                {
-                    isEmptyFace.set(pp.start() + i);
-                }
-                nEmptyFaces += pp.size();
-            }
-        }
-
-        // Faces normal to each direction, by their area vectors
-        labelVector nNormal(Zero);
-        forAll(Sf, facei)
-        {
-            if (!isEmptyFace[facei])
-            {
-                nNormal[findMax(cmptMag(Sf[facei]))]++;
-            }
-        }
-
-        label nBadDir = 0;
-        forAll(Sf, facei)
-        {
-            const label d = grid.faceDir(facei);
-            if (isEmptyFace[facei] ? d != -1 : (d < 0 || !grid.solved(d)))
-            {
-                ++nBadDir;
-            }
-        }
-        {
-            OStringStream os;
-            os  << "face directions: -1 exactly on the " << nEmptyFaces
-                << " empty-patch faces, a solved direction elsewhere ("
-                << nBadDir << " bad)";
-            check(nBadDir == 0, os.str());
-        }
-
-        label nMappedAll = 0;
-        for (direction d = 0; d < 3; ++d)
-        {
-            if (!grid.solved(d))
-            {
-                check
-                (
-                    grid.faceLabels(d).empty(),
-                    std::string("no structured faces normal to the empty ")
-                  + "direction " + dirNames[d]
-                );
-                continue;
-            }
-
-            const labelVector ed(unitIJK(d));
-            const scalar faceArea = grid.cellVolume()/h[d];
-            const labelList& faceLabels = grid.faceLabels(d);
-
-            // Mesh face -> structured face -> mesh face
-            label nFacesD = 0;
-            label nBadTrip = 0;
-            label nBadCells = 0;
-            label nBadArea = 0;
-            label firstBad = -1;
-            scalar maxErrCf = 0;
-            forAll(Cf, facei)
-            {
-                if (grid.faceDir(facei) != label(d)) continue;
-                ++nFacesD;
-
-                const label idx = grid.faceIndexOf(facei);
-                const labelVector c(grid.faceIJK(d, idx));
-                const labelVector nf(grid.nFaces(d));
-                const bool inFaceBox =
-                    c.x() >= 0 && c.x() < nf.x()
-                 && c.y() >= 0 && c.y() < nf.y()
-                 && c.z() >= 0 && c.z() < nf.z();
-                if
-                (
-                    idx < 0 || idx >= grid.nFaceIndex(d)
-                 || !inFaceBox
-                 || grid.faceIndex(d, c) != idx
-                 || grid.faceIndex(d, c.x(), c.y(), c.z()) != idx
-                 || faceLabels[idx] != facei
-                )
-                {
-                    ++nBadTrip;
-                    if (firstBad < 0) firstBad = facei;
-                    continue;
-                }
-
-                maxErrCf = max
-                (
-                    maxErrCf,
-                    errInH(grid.faceCentre(d, c), Cf[facei], h)
-                );
-
-                if
-                (
-                    mag(mag(Sf[facei]) - faceArea) > tol*faceArea
-                 || mag(Sf[facei][d]) < (1 - tol)*mag(Sf[facei])
-                )
-                {
-                    ++nBadArea;
-                }
-
-                // Cells on the low and high side of the face
-                const label cLo = grid.cellLabel(c - ed);
-                const label cHi = grid.cellLabel(c);
-                bool ok = true;
-                if (mesh.isInternalFace(facei))
-                {
-                    ok =
-                        cLo >= 0 && cHi >= 0
-                     && (
-                            (own[facei] == cLo && nei[facei] == cHi)
-                         || (own[facei] == cHi && nei[facei] == cLo)
-                        );
-                }
-                else
-                {
-                    ok =
-                        (own[facei] == cLo && cHi == -1)
-                     || (own[facei] == cHi && cLo == -1);
-                }
-                if (!ok)
-                {
-                    ++nBadCells;
-                }
-            }
-
-            // Structured face -> mesh face; a face exists where a cell is
-            // on at least one side of it
-            label nMapped = 0;
-            label nBadMap = 0;
-            label nMissing = 0;
-            forAll(faceLabels, idx)
-            {
-                const labelVector c(grid.faceIJK(d, idx));
-                const bool cellNext =
-                    grid.cellLabel(c - ed) >= 0 || grid.cellLabel(c) >= 0;
-                const label facei = faceLabels[idx];
-                if (facei < 0)
-                {
-                    if (cellNext) ++nMissing;
-                    continue;
-                }
-                ++nMapped;
-                if
-                (
-                    facei >= mesh.nFaces()
-                 || grid.faceDir(facei) != label(d)
-                 || grid.faceIndexOf(facei) != idx
-                 || !cellNext
-                )
-                {
-                    ++nBadMap;
-                }
-            }
-            nMappedAll += nMapped;
-
-            const word dn(dirNames[d]);
-            {
-                OStringStream os;
-                os  << "faces normal to " << dn << ": face label -> index -> "
-                    << "faceIJK -> face label round trip (" << nFacesD
-                    << " faces, " << nBadTrip << " bad";
-                if (firstBad >= 0) os << ", first " << firstBad;
-                os  << ")";
-                check(nBadTrip == 0, os.str());
-            }
-            {
-                OStringStream os;
-                os  << "faces normal to " << dn << ": faceCentre equals mesh"
-                    << " Cf (max error " << maxErrCf << " h), areas and"
-                    << " normals (" << nBadArea << " bad)";
-                check(maxErrCf <= tol && nBadArea == 0, os.str());
-            }
-            {
-                OStringStream os;
-                os  << "faces normal to " << dn << ": owner/neighbour are the"
-                    << " structured cells on either side (" << nBadCells
-                    << " bad)";
-                check(nBadCells == 0, os.str());
-            }
-            {
-                OStringStream os;
-                os  << "faces normal to " << dn << ": structured map holds "
-                    << nMapped << " faces of " << grid.nFaceIndex(d)
-                    << " indices, " << nNormal[d] << " mesh faces normal to "
-                    << dn << " (" << nBadMap << " bad, " << nMissing
-                    << " missing next to a cell)";
-                check
-                (
-                    nMapped == nFacesD && nMapped == nNormal[d]
-                 && nBadMap == 0 && nMissing == 0,
-                    os.str()
-                );
-            }
-        }
-
-        OStringStream os;
-        os  << "mapped faces " << nMappedAll << " = mesh faces "
-            << mesh.nFaces() << " - empty faces " << nEmptyFaces;
-        check(nMappedAll == mesh.nFaces() - nEmptyFaces, os.str());
-    }
-
-
-    // findCell ---------------------------------------------------------------
+    // The same random points for the lookups and their benchmark
     Random rnd(seed);
     pointField pts(nPoints);
     forAll(pts, i)
     {
         pts[i] = bb.min() + cmptMultiply(rnd.sample01<vector>(), bb.span());
     }
+    checkFindCellInside(mesh, grid, pts, tol, seed);
+    checkFindCellOutside(mesh, grid, rnd, nPoints, tol);
 
-    {
-        label nInside = 0;
-        label nMismatch = 0;
-        label nAmbiguous = 0;
-        label nBadIJK = 0;
-        forAll(pts, i)
-        {
-            const label cm = mesh.findCell(pts[i]);
-            const label cg = grid.findCell(pts[i]);
-            if (cm >= 0) ++nInside;
-            if (cm != cg)
-            {
-                if (nearGridPlane(grid, pts[i], tol))
-                {
-                    ++nAmbiguous;
-                }
-                else
-                {
-                    if (nMismatch < 5)
-                    {
-                        Info<< "    mismatch at " << pts[i] << ": fvMesh "
-                            << cm << " uniformGrid " << cg << endl;
-                    }
-                    ++nMismatch;
-                }
-            }
-            if (cg >= 0 && grid.cellLabel(grid.whichIJK(pts[i])) != cg)
-            {
-                ++nBadIJK;
-            }
-        }
-        OStringStream os;
-        os  << "findCell agrees with fvMesh::findCell on " << nPoints
-            << " random points in the bounding box (" << nInside
-            << " inside cells, " << nMismatch << " mismatches, "
-            << nAmbiguous << " on faces, seed " << seed << ")";
-        check(nMismatch == 0 && nBadIJK == 0 && nInside > 0, os.str());
-    }
-
-    {
-        // Points in a box 20% larger in every direction: outside the mesh
-        // both must give -1
-        const vector ext(0.2*bb.span());
-        const point lo(bb.min() - ext);
-        const vector span(bb.span() + 2*ext);
-        const label nOut = max(label(1000), nPoints/10);
-        label nOutside = 0;
-        label nMismatch = 0;
-        for (label i = 0; i < nOut; ++i)
-        {
-            const point p(lo + cmptMultiply(rnd.sample01<vector>(), span));
-            const label cm = mesh.findCell(p);
-            const label cg = grid.findCell(p);
-            if (cm < 0) ++nOutside;
-            if (cm != cg && !nearGridPlane(grid, p, tol)) ++nMismatch;
-        }
-        OStringStream os;
-        os  << "findCell agrees with fvMesh::findCell on " << nOut
-            << " points of a box 20% larger (" << nOutside
-            << " outside the mesh, " << nMismatch << " mismatches)";
-        check(nMismatch == 0 && nOutside > 0, os.str());
-    }
-
-
-    // Benchmark (reported, not a pass/fail timing) ----------------------------
     if (args.found("benchmark"))
     {
-        const scalar minTime = args.getOrDefault<scalar>("benchTime", 1.0);
-        const label minLoops = args.getOrDefault<label>("repeat", 1);
-
-        Info<< nl << "benchmark: " << pts.size() << " points, "
-            << mesh.nCells() << " cells, " << grid.nDim() << "D" << endl;
-
-        // The octree of fvMesh::findCell is built on first use: time it
-        // apart and keep it out of the lookups
-        mesh.clearOut();
-        {
-            cpuTime cpu;
-            clockTime wall;
-            (void)mesh.cellTree();
-            (void)mesh.tetBasePtIs();
-            const double tc = cpu.elapsedCpuTime();
-            const double tw = wall.elapsedTime();
-            Info<< "benchmark: fvMesh cellTree construction cpu " << tc
-                << " s wall " << tw << " s" << endl;
-
-            // Octree shape: cells per leaf decide the cost of a lookup
-            const labelListList& leaves = mesh.cellTree().contents();
-            label nLeaves = 0;
-            label nEntries = 0;
-            label maxLeaf = 0;
-            forAll(leaves, leafi)
-            {
-                if (leaves[leafi].empty()) continue;
-                ++nLeaves;
-                nEntries += leaves[leafi].size();
-                maxLeaf = max(maxLeaf, leaves[leafi].size());
-            }
-            Info<< "benchmark: fvMesh cellTree "
-                << mesh.cellTree().nodes().size() << " nodes, " << nLeaves
-                << " non-empty leaves, cells per leaf mean " << scalar(nEntries)/max(nLeaves, label(1))
-                << " max " << maxLeaf << ", duplicity "
-                << scalar(nEntries)/mesh.nCells() << endl;
-        }
-
-        label nLoopsM, nLoopsG, sumM, sumG;
-        double cpuM, wallM, cpuG, wallG;
-        timeLookups
-        (
-            meshLookup{mesh}, pts, minLoops, minTime,
-            nLoopsM, cpuM, wallM, sumM
-        );
-        timeLookups
-        (
-            gridLookup{grid}, pts, minLoops, minTime,
-            nLoopsG, cpuG, wallG, sumG
-        );
-
-        const double nM = double(nLoopsM)*pts.size();
-        const double nG = double(nLoopsG)*pts.size();
-        const double perM = cpuM/nM;
-        const double perG = cpuG/nG;
-
-        Info<< "benchmark: fvMesh::findCell      loops " << nLoopsM
-            << " cpu " << cpuM << " s wall " << wallM << " s, "
-            << 1e9*perM << " ns/lookup (cpu), "
-            << 1e9*wallM/nM << " ns/lookup (wall)" << nl
-            << "benchmark: uniformGrid::findCell loops " << nLoopsG
-            << " cpu " << cpuG << " s wall " << wallG << " s, "
-            << 1e9*perG << " ns/lookup (cpu), "
-            << 1e9*wallG/nG << " ns/lookup (wall)" << nl
-            << "benchmark: speed ratio " << perM/perG << " (cpu), "
-            << (wallM/nM)/(wallG/nG) << " (wall)" << endl;
-
-        OStringStream os;
-        os  << "benchmark lookups give the same cells (checksums " << sumM
-            << " " << sumG << ")";
-        check(sumM == sumG, os.str());
+        benchmark(args, mesh, grid, pts);
     }
-
 
     return finish();
 }

@@ -253,6 +253,40 @@ def test_goda_suzuki():
           "dl/L = 0.5 warns")
 
 
+def test_incident_reflected():
+    # an incident and a reflected wave of harmonics 1 and 2 (each free, at
+    # its own wave number) on 12 irregular gauges over 1.3 L, 1% noise
+    rng = np.random.default_rng(11)
+    x = 20.0 + np.sort(rng.uniform(0, 1.3 * L, 12))
+    t = nonuniform_times(40 * T, 0.01 * T, 0.03 * T, 12)
+    k2 = wa.wavenumber(2 * OMEGA, DEPTH)
+    a1, r1, a2, r2 = H / 2, 0.08, 0.2 * H / 2, 0.3
+    eta = np.empty((len(t), len(x)))
+    for j, xj in enumerate(x):
+        eta[:, j] = (a1 * np.cos(OMEGA * t - K * xj)
+                     + r1 * a1 * np.cos(OMEGA * t + K * xj + 0.7)
+                     + a2 * np.cos(2 * OMEGA * t - k2 * xj + 0.4)
+                     + r2 * a2 * np.cos(2 * OMEGA * t + k2 * xj - 1.1)
+                     + 0.01 * a1 * rng.standard_normal(len(t)))
+    for n, aI, Kr, k in ((1, a1, r1, K), (2, a2, r2, k2)):
+        r = wa.incident_reflected(t, eta, x, OMEGA, k, 5 * T, 38 * T, n=n,
+                                  nharm=2)
+        check("incident_reflected harmonic %d" % n,
+              abs(r["K_r"] - Kr) < 0.002 and abs(r["a_I"] - aI) < 0.002 * aI
+              and r["misfit"] < 0.01,
+              "Kr %.4f (exact %g) aI/exact %.5f misfit %.1e, noise 1%% of a1"
+              % (r["K_r"], Kr, r["a_I"] / aI, r["misfit"]))
+    # on two gauges it is Goda & Suzuki's
+    dl = 0.3 * L
+    tg, e1, e2 = two_gauge_record(0.05, 20.0, dl, 9)
+    g = wa.goda_suzuki(tg, e1, e2, dl, OMEGA, K, 10 * T, 38 * T)
+    r = wa.incident_reflected(tg, np.column_stack([e1, e2]), [20.0, 20.0 + dl],
+                              OMEGA, K, 10 * T, 38 * T)
+    check("incident_reflected_two_gauges_is_goda_suzuki",
+          abs(r["K_r"] - g["K_r"]) < 1e-9 and abs(r["a_I"] - g["a_I"]) < 1e-12,
+          "Kr %.6f vs %.6f" % (r["K_r"], g["K_r"]))
+
+
 def test_drift():
     t = nonuniform_times(40 * T, 0.004, 0.016, 11)
     n = 30
@@ -508,6 +542,7 @@ def main():
         test_gauge_file(tmp)
         test_linear_wave()
         test_goda_suzuki()
+        test_incident_reflected()
         test_drift()
         test_cli(tmp)
         test_converter(tmp)

@@ -693,6 +693,39 @@ def goda_suzuki(t, eta1, eta2, dl, omega, k, t0, t1, nharm=1):
             "t0": f1["t0"], "t1": f1["t1"]}
 
 
+def incident_reflected(t, eta, x, omega, k, t0, t1, n=1, nharm=1,
+                       whole_periods=True):
+    """Incident and reflected amplitudes of harmonic n from any number of
+    gauges, by least squares (Zelt & Skjelbreia 1992's array method with
+    equal weights; for two gauges it is Goda & Suzuki's).
+
+    eta[nt, ng] at gauge positions x[ng] (incident wave towards +x); k the
+    free wave number of the harmonic n*omega. Each record is fitted over
+    [t0, t1] with harmonics 1..max(n, nharm) (cut to whole periods unless
+    whole_periods is False: a record shorter than needed), giving the
+    complex amplitude Z_j = A_j - i B_j of harmonic n, and
+      Z_j = a_I exp(-i k x_j) + a_R exp(+i k x_j)
+    is solved for a_I, a_R in the least-squares sense. Returns a dict:
+    a_I, a_R, K_r, misfit (|residual|/|Z| over the gauges: 0 for a field of
+    exactly two progressive waves), amp (|Z_j| per gauge) and cond (the
+    condition number of the system; large when the gauges are a multiple
+    of half a wave length apart).
+    """
+    x = np.asarray(x, dtype=float)
+    eta = np.asarray(eta, dtype=float)
+    nh = max(n, nharm)
+    Z = np.empty(len(x), dtype=complex)
+    for j in range(len(x)):
+        f = harmonic_fit(t, eta[:, j], omega, t0, t1, nh, whole_periods)
+        Z[j] = f["A"][n - 1] - 1j * f["B"][n - 1]
+    M = np.column_stack([np.exp(-1j * k * x), np.exp(1j * k * x)])
+    c, *_ = np.linalg.lstsq(M, Z, rcond=None)
+    aI, aR = abs(c[0]), abs(c[1])
+    misfit = np.linalg.norm(M @ c - Z) / np.linalg.norm(Z)
+    return {"a_I": aI, "a_R": aR, "K_r": aR / aI if aI > 0 else float("nan"),
+            "misfit": misfit, "amp": np.abs(Z), "cond": np.linalg.cond(M)}
+
+
 def amplitude_decay(t, eta, omega):
     """Amplitude of the harmonic at omega fitted (with a constant) over each
     whole period from t[0], and the exponential decay rate per period of

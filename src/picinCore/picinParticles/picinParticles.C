@@ -9,7 +9,7 @@ License
 
 #include "picinParticles.H"
 #include "faceVelocity.H"
-#include "SortableList.H"
+#include <algorithm>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -31,6 +31,13 @@ const Foam::scalar Foam::picinParticles::alphaRoundOff = 1e-6;
 // the field. A larger one is a wrong value (a percentage, a -1 for
 // "unset"): the water seeded would not be the water asked for
 const Foam::scalar Foam::picinParticles::alphaTolerance = 0.005;
+
+// A refilled particle is drawn uniformly over its cell less this gap at
+// every face: never on a face, where round-off would give it to the
+// neighbour (a solid's cut cell, or an exterior cell, when the neighbour
+// is not fluid), and not stacked on the particles the advection brought
+// up to the face
+const Foam::scalar Foam::picinParticles::refillFaceGap = 0.05;
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -154,17 +161,21 @@ Foam::List<Foam::point> Foam::picinParticles::subCellPositions
 
     // Height along -g, lowest first; ties keep lattice order
     const vector up(mag(g) > SMALL ? -g/mag(g) : vector(0, 0, 1));
-    SortableList<scalar> height(pts.size());
-    forAll(pts, i)
-    {
-        height[i] = (pts[i] & up) + 1e-9*i;
-    }
-    height.sort();
+    labelList order(identity(pts.size()));
+    std::stable_sort
+    (
+        order.begin(),
+        order.end(),
+        [&](const label a, const label b)
+        {
+            return (pts[a] & up) < (pts[b] & up);
+        }
+    );
 
     List<point> result(pts.size());
     forAll(result, i)
     {
-        result[i] = pts[height.indices()[i]];
+        result[i] = pts[order[i]];
     }
     return result;
 }
@@ -467,7 +478,12 @@ void Foam::picinParticles::reseed
             {
                 if (grid_.solved(d))
                 {
-                    p[d] += h[d]*(0.05 + 0.9*rnd_.sample01<scalar>());
+                    p[d] +=
+                        h[d]
+                       *(
+                            refillFaceGap
+                          + (1 - 2*refillFaceGap)*rnd_.sample01<scalar>()
+                        );
                 }
                 else
                 {

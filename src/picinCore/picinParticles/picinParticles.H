@@ -149,6 +149,10 @@ public:
         //  (clipped, with a warning); more is refused
         static const scalar alphaTolerance;
 
+        //- Gap, as a fraction of the cell size, between a refilled
+        //  particle and its cell's faces
+        static const scalar refillFaceGap;
+
         //- Name of the cloud field of the exact positions (written beside
         //  the cloud's barycentric coordinates, read back on restart)
         static const word exactPositionsName;

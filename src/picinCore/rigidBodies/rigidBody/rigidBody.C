@@ -24,6 +24,11 @@ const Foam::label Foam::rigidBody::massLattice = 256;
 // cut boxes' share (below 1e-4 of the size for the 64 boxes along it)
 const Foam::label Foam::rigidBody::massLattice3D = 64;
 
+// An orientation typed with 7 significant digits (as OpenFOAM writes them
+// by default) is orthonormal to a few 1e-7: accepted; a rotation tensor
+// mistyped, or a scaled one, is off by far more than this
+const Foam::scalar Foam::rigidBody::rotationTolerance = 1e-6;
+
 namespace Foam
 {
 
@@ -256,11 +261,12 @@ void Foam::rigidBody::readRotation
     {
         refuse("angle", "in 3D give orientation, a rotation tensor");
         Q_ = dict.getOrDefault<tensor>("orientation", tensor::I);
-        if (mag((Q_ & Q_.T()) - tensor::I) > 1e-6 || det(Q_) <= 0)
+        if (mag((Q_ & Q_.T()) - tensor::I) > rotationTolerance || det(Q_) <= 0)
         {
             FatalIOErrorInFunction(dict)
                 << "body " << name_ << ": orientation " << Q_ << " is not"
-                << " a rotation (orthonormal, determinant 1, within 1e-6)"
+                << " a rotation (orthonormal, determinant 1, within "
+                << rotationTolerance << ")"
                 << exit(FatalIOError);
         }
         omega_ = dict.getOrDefault<vector>("angularVelocity", Zero);

@@ -103,6 +103,10 @@ public:
     //- Boxes per direction of the 3D lattice
     static const label massLattice3D;
 
+    //- Largest |Q Q^T - I| of a 3D body's orientation accepted as a
+    //  rotation
+    static const scalar rotationTolerance;
+
 
 private:
 

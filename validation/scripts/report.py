@@ -180,10 +180,12 @@ def run_text(p, unit):
     return "%s, %.0f s, %.3g %s" % (p[2], p[0], p[1], unit)
 
 
-def ratios(fp, fi, unit, time="wall time", brief=False):
+def ratios(fp, fi, unit, time="wall time", brief=False, allp=(), alli=()):
     """Text for picinFoam's front fp against interFoam's fi (lists of
     (time, error, label), time increasing, error decreasing). brief: the
-    headline numbers only."""
+    headline numbers only. allp, alli: all runs of each solver, the front's
+    and the others (costlier and less accurate), named when the less
+    accurate solver's costlier runs are no closer to the other's error."""
     if len(fp) == 0 or len(fi) == 0:
         return "One of the solvers has no run with a finite error: no ratio."
     lines, short = [], []
@@ -207,10 +209,21 @@ def ratios(fp, fi, unit, time="wall time", brief=False):
         if ei.min() < ep.min():
             best, other, bname, oname = fp[-1], [p for p in fi if p[1] < ep.min()][0], \
                 "picinFoam", "interFoam"
+            costlier = [p for p in allp if p[0] > best[0] and p[1] > 0]
         else:
             best, other, bname, oname = fi[-1], [p for p in fp if p[1] < ei.min()][0], \
                 "interFoam", "picinFoam"
+            costlier = [p for p in alli if p[0] > best[0] and p[1] > 0]
         r = other[0] / best[0]
+        if costlier:
+            unreached = ("; %s's costlier runs are no more accurate (%s): on these "
+                         "grids its error does not fall towards %s's with resolution, "
+                         "so a finer grid is not expected to reach it" % (
+                             bname, "; ".join(run_text(p, unit) for p in sorted(costlier)),
+                             oname))
+        else:
+            unreached = ("; %s does not reach that error on these grids (a finer "
+                         "grid would tell what it costs)" % bname)
         lines.append("**The Pareto fronts do not overlap in error** (picinFoam %s, "
                      "interFoam %s %s): no equal-error ratio. %s's most accurate run "
                      "(%s) is beaten by %s's cheapest run that does better (%s), "
@@ -218,9 +231,7 @@ def ratios(fp, fi, unit, time="wall time", brief=False):
                      % (span(ep), span(ei), unit, bname, run_text(best, unit), oname,
                         run_text(other, unit), r, time, other[1] / best[1],
                         "; so at equal error %s is at least %.3g times faster than %s"
-                        % (oname, 1 / r, bname) if r < 1 else
-                        "; %s does not reach that error on these grids (a finer "
-                        "grid would tell what it costs)" % bname))
+                        % (oname, 1 / r, bname) if r < 1 else unreached))
         short.append("no overlap in error: %s beats %s's best error %s"
                      % (oname, bname, "with %.3g times the %s" % (r, time)))
     lo, hi = max(tp.min(), ti.min()), min(tp.max(), ti.max())
@@ -496,7 +507,9 @@ def main(argv=None):
                 out += ["%s: %s (%s)." % ("Metric" if key == "error" else "Also `%s`" % key,
                                            name, unit),
                         "", " ".join(t for t in (
-                            ratios(fronts["picinFoam"], fronts["interFoam"], unit),
+                            ratios(fronts["picinFoam"], fronts["interFoam"], unit,
+                                   allp=points(c, "picinFoam", key),
+                                   alli=points(c, "interFoam", key)),
                             spread_text(c, key)) if t), ""]
                 cpu = {sv: front(points(c, sv, key, "cpuTime")) for sv in c["solverList"]}
                 if all(cpu[sv] for sv in ("picinFoam", "interFoam")):

@@ -3,7 +3,8 @@
 """The `draws` check of applications/test/validationReport/Alltest:
 validation/scripts/report.py on made-up results (two solvers, two
 resolutions, picinFoam with two and three draws, interFoam's finer run on
-two processes).
+two processes); and its `unreached` check: ratios() on two made-up fronts
+that do not overlap in error.
 
     checks.py TOP RUNDIR
 """
@@ -68,6 +69,28 @@ def expected_ratio():
     return time_at(i, e) / time_at(p, e)
 
 
+def check_unreached(top):
+    """ratios() names a solver's costlier, less accurate runs when its
+    best does not reach the other's error, and says a finer grid would
+    tell when it has none"""
+    sys.path.insert(0, os.path.join(top, "validation", "scripts"))
+    import report
+    fp = [(10.0, 5.0, "coarse")]
+    fi = [(30.0, 2.0, "coarse")]
+    finer = [(10.0, 5.0, "coarse"), (80.0, 6.0, "fine")]
+    named = report.ratios(fp, fi, "%", allp=finer, alli=fi)
+    bare = report.ratios(fp, fi, "%", allp=fp, alli=fi)
+    ok = ("costlier runs are no more accurate (fine, 80 s, 6 %)" in named
+          and "a finer grid would tell" not in named
+          and "a finer grid would tell" in bare and "costlier" not in bare)
+    print("%s: unreached: a solver whose finer run is less accurate is named as not "
+          "converging to the other's error; one with no finer run is not"
+          % ("PASS" if ok else "FAIL"))
+    if not ok:
+        print("    with a finer run: %s\n    without: %s" % (named, bare))
+    return 0 if ok else 1
+
+
 def main(top, run):
     results = os.path.join(run, "results")
     write_case(results)
@@ -120,7 +143,7 @@ def main(top, run):
               "%.0f s in all (the one on 2 processes named), equal-error ratio %s "
               "(expected %.4g)"
               % (len(RUNS), total, m.group(1), ratio))
-    return rc
+    return rc | check_unreached(top)
 
 
 if __name__ == "__main__":

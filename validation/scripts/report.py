@@ -311,6 +311,25 @@ def spread_text(case, key):
                 "%.3g" % v if v else "none (no overlap)" for v in r))
 
 
+def plain_log_ticks(ax):
+    """Log axes (after plotting) labelled in plain numbers (240, not
+    2.4 x 10^2): the decades and, between them, the ticks at 2, 3, 4, 5, 7 of
+    each decade on an axis of less than a decade, 2 and 5 on one of up to
+    two decades, none on a longer one (their labels would run together)"""
+    from matplotlib.ticker import FuncFormatter
+
+    def minor_formatter(leads):
+        def f(v, _):
+            lead = v / 10 ** math.floor(math.log10(v)) if v > 0 else 0
+            return "%g" % v if any(abs(lead - d) < 1e-6 for d in leads) else ""
+        return FuncFormatter(f)
+    for axis, lim in ((ax.xaxis, ax.get_xlim()), (ax.yaxis, ax.get_ylim())):
+        decades = math.log10(max(lim) / min(lim)) if min(lim) > 0 else 0
+        leads = (2, 3, 4, 5, 7) if decades < 1 else (2, 5) if decades <= 2 else ()
+        axis.set_major_formatter(FuncFormatter(lambda v, _: "%g" % v))
+        axis.set_minor_formatter(minor_formatter(leads))
+
+
 def pareto_plot(case, path):
     import matplotlib
     matplotlib.use("Agg")
@@ -343,6 +362,7 @@ def pareto_plot(case, path):
                             fontsize=7, color=COLOURS.get(s))
         ax.set_xscale("log")
         ax.set_yscale("log")
+        plain_log_ticks(ax)
         ax.set_xlabel("wall time (s, serial)")
         ax.set_ylabel("%s (%s)" % ("error" if key == "error" else key, unit))
         ax.set_title(name if len(name) < 60 else name[:57] + "...", fontsize=8)

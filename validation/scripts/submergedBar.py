@@ -9,7 +9,8 @@ interFoam twin) against the measured surface elevation at gauges 4-11.
 For each solver and gauge: the RMSE of the surface elevation over the
 measured window (t = 33-39 s) as a fraction of H = 0.02 m, and the
 amplitudes of the first three harmonics (least-squares fit at w, 2w, 3w
-over the same window) against those of the data. The experiment's time
+over the same window) against those of the data, and their L2 error over
+all gauges (harmonic_error). The experiment's time
 origin is not the paddle start: each solver's series is shifted in time by
 the one lag (within half a period) that best aligns its gauge 4 with the
 measured gauge 4, as is customary (e.g. Basilisk's bar test); the lag is
@@ -117,6 +118,19 @@ def compare(name, t, series, data):
     return lag, rows
 
 
+def harmonic_error(rows):
+    """The first three harmonic amplitudes at gauges 4-11 against the
+    data's: |A - A_data| / |A_data| over all of them (L2 norms), and the
+    same for each harmonic apart. Unlike the RMSE of the series it does not
+    count a phase error, so a wave of the right height a little late
+    scores well and a wave that has lost its harmonics badly."""
+    hn = np.array([r[2] for r in rows])
+    hd = np.array([r[3] for r in rows])
+    total = np.sqrt(((hn - hd) ** 2).sum() / (hd ** 2).sum())
+    each = np.sqrt(((hn - hd) ** 2).sum(axis=0) / (hd ** 2).sum(axis=0))
+    return total, each
+
+
 def report(name, lag, rows, wall):
     print("# %s: time lag %.3f s (aligns gauge 4)%s" % (
         name, lag, "" if wall is None else "; wall time %.0f s" % wall))
@@ -128,9 +142,12 @@ def report(name, lag, rows, wall):
             hd[0], hd[1], hd[2], own))
     r = np.array([x[1] for x in rows[:5]])
     a1 = np.array([x[2][0] / x[3][0] for x in rows])
+    total, each = harmonic_error(rows)
     print("%s summary: RMSE/H at gauges 4-8 max %.3f (target 0.15); "
-          "first harmonic within %.1f%% of the data at every gauge (target 10%%)"
-          % (name, r.max(), 100 * np.abs(a1 - 1).max()))
+          "first harmonic within %.1f%% of the data at every gauge (target 10%%); "
+          "harmonics 1-3 at gauges 4-11 %.1f%% from the data's (%s)"
+          % (name, r.max(), 100 * np.abs(a1 - 1).max(), 100 * total,
+             ", ".join("%.1f" % (100 * e) for e in each)))
 
 
 def plot(path, data, runs):

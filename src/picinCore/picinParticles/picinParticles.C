@@ -33,10 +33,8 @@ const Foam::scalar Foam::picinParticles::alphaRoundOff = 1e-6;
 const Foam::scalar Foam::picinParticles::alphaTolerance = 0.005;
 
 // A refilled particle is drawn uniformly over its cell less this gap at
-// every face: never on a face, where round-off would give it to the
-// neighbour (a solid's cut cell, or an exterior cell, when the neighbour
-// is not fluid), and not stacked on the particles the advection brought
-// up to the face
+// every face: never on a face, where round-off could give it to the
+// neighbour, which may be a solid's cut cell or outside the domain
 const Foam::scalar Foam::picinParticles::refillFaceGap = 0.05;
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //

@@ -24,9 +24,9 @@ const Foam::label Foam::rigidBody::massLattice = 256;
 // cut boxes' share (below 1e-4 of the size for the 64 boxes along it)
 const Foam::label Foam::rigidBody::massLattice3D = 64;
 
-// An orientation typed with 7 significant digits (as OpenFOAM writes them
-// by default) is orthonormal to a few 1e-7: accepted; a rotation tensor
-// mistyped, or a scaled one, is off by far more than this
+// An orientation typed with 7 significant digits is orthonormal to a few
+// 1e-7: accepted; a rotation tensor mistyped, or a scaled one, is off by
+// far more than this
 const Foam::scalar Foam::rigidBody::rotationTolerance = 1e-6;
 
 namespace Foam

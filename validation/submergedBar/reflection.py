@@ -20,19 +20,17 @@ as a pair.
 
     reflection.py RUN DATA_DIR
 """
-import math
 import os
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
+import submergedBar as sb  # noqa: E402
 import waveAnalysis as wa  # noqa: E402
 
-PERIOD = 2.02
-OMEGA = 2 * math.pi / PERIOD
-DEPTH = 0.4
-GAUGES = {9: 17.3, 10: 19.0, 11: 21.0}   # the experiment's, behind the bar
+OMEGA, DEPTH = sb.OMEGA, sb.DEPTH
+GAUGES = {n: sb.GAUGE_X[n - 1] for n in (9, 10, 11)}   # behind the bar
 NHARM = 3
 RUN_WINDOW = (25.0, 39.0)                # settled waves, before the data end
 # The data's common window: the digitised series cover 33.04-38.93 s, 2.8
@@ -42,26 +40,12 @@ DATA_POINTS = 2000
 
 
 def read_data(folder):
-    series = {}
-    for n in GAUGES:
-        d = np.loadtxt(os.path.join(folder, "gauge-%d.dat" % n))
-        series[n] = (d[:, 0], d[:, 1] / 100.0)   # cm -> m
+    """The measured gauges 9-11 (submergedBar.read_data) on one time base"""
+    series = {n: v for n, v in sb.read_data(folder).items() if n in GAUGES}
     t0 = max(s[0][0] for s in series.values())
     t1 = min(s[0][-1] for s in series.values())
     t = np.linspace(t0, t1, DATA_POINTS)
     return t, {n: np.interp(t, *series[n]) for n in GAUGES}
-
-
-def read_run_gauges(run):
-    """The run's elevation at the experiment's gauges 9-11, by position"""
-    t, eta, pos = wa.read_gauges(os.path.join(run, "postProcessing", "gauges"))
-    out = {}
-    for n, x in GAUGES.items():
-        j = int(np.argmin(abs(pos[:, 0] - x)))
-        if abs(pos[j, 0] - x) > 1e-6:
-            sys.exit("reflection.py: %s has no gauge at x = %g m" % (run, x))
-        out[n] = eta[:, j]
-    return t, out
 
 
 def separate(t, eta, x, t0, t1, whole_periods=True):
@@ -97,13 +81,13 @@ def main():
     t, eta, pos = wa.read_gauges(os.path.join(run, "postProcessing", "gaugesBehind"))
     line = separate(t, eta, pos[:, 0], *RUN_WINDOW)
 
-    tr, run9 = read_run_gauges(run)
+    tr, runGauges = sb.read_pic(run)
     td, data = read_data(data_dir)
     # the run over a window as long as the data's, at its end (the run's
     # time origin is not the experiment's)
     window = td[-1] - td[0]
     sel = (tr >= RUN_WINDOW[1] - window) & (tr <= RUN_WINDOW[1])
-    run_sets = gauge_sets(tr[sel], {n: e[sel] for n, e in run9.items()})
+    run_sets = gauge_sets(tr[sel], {n: runGauges[n][sel] for n in GAUGES})
     data_sets = gauge_sets(td, data)
 
     print("Incident amplitude (mm) / reflection coefficient of each harmonic "

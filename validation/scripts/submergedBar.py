@@ -14,7 +14,9 @@ all gauges (harmonic_error). The experiment's time
 origin is not the paddle start: each solver's series is shifted in time by
 the one lag (within half a period) that best aligns its gauge 4 with the
 measured gauge 4, as is customary (e.g. Basilisk's bar test); the lag is
-printed.
+printed. So is each gauge's own best lag against it (the phase error
+gathered on the way) and the RMSE at that lag: the error of the wave's
+shape, its timing taken out.
 
 The interFoam twin's gauges are the water volume V of one column of cells
 right of each gauge x (system/gauges): eta = (V - V0)/(dx dy), V0 the
@@ -114,7 +116,11 @@ def compare(name, t, series, data):
         # this gauge's own best lag, against gauge 4's: the phase error
         # gathered on the way (positive: the numerical wave arrives late)
         own = best_lag(t, series[n], td, ed) - lag
-        rows.append((n, rmse, hn, hd, own))
+        # the RMSE once that phase error is taken out: what is left is the
+        # wave's shape (heights and harmonics), not its timing
+        num = np.interp(td + lag + own, t, series[n])
+        shape = np.sqrt(np.mean((num - ed) ** 2)) / H
+        rows.append((n, rmse, hn, hd, own, shape))
     return lag, rows
 
 
@@ -135,18 +141,19 @@ def report(name, lag, rows, wall):
     print("# %s: time lag %.3f s (aligns gauge 4)%s" % (
         name, lag, "" if wall is None else "; wall time %.0f s" % wall))
     print("# gauge  x(m)  RMSE/H   A1/A1data A2/A2data A3/A3data   A1data A2data A3data (m)"
-          "   lag vs gauge 4 (s)")
-    for n, rmse, hn, hd, own in rows:
-        print("%s %2d %5.1f  %6.3f   %8.3f %9.3f %9.3f   %.4f %.4f %.4f   %+.3f" % (
+          "   lag vs gauge 4 (s)   RMSE/H at that lag")
+    for n, rmse, hn, hd, own, shape in rows:
+        print("%s %2d %5.1f  %6.3f   %8.3f %9.3f %9.3f   %.4f %.4f %.4f   %+.3f   %6.3f" % (
             name, n, GAUGE_X[n - 1], rmse, hn[0] / hd[0], hn[1] / hd[1], hn[2] / hd[2],
-            hd[0], hd[1], hd[2], own))
+            hd[0], hd[1], hd[2], own, shape))
     r = np.array([x[1] for x in rows[:5]])
+    rs = np.array([x[5] for x in rows[:5]])
     a1 = np.array([x[2][0] / x[3][0] for x in rows])
     total, each = harmonic_error(rows)
-    print("%s summary: RMSE/H at gauges 4-8 max %.3f (target 0.15); "
-          "first harmonic within %.1f%% of the data at every gauge (target 10%%); "
-          "harmonics 1-3 at gauges 4-11 %.1f%% from the data's (%s)"
-          % (name, r.max(), 100 * np.abs(a1 - 1).max(), 100 * total,
+    print("%s summary: RMSE/H at gauges 4-8 max %.3f (target 0.15; %.3f with each "
+          "gauge's own lag); first harmonic within %.1f%% of the data at every gauge "
+          "(target 10%%); harmonics 1-3 at gauges 4-11 %.1f%% from the data's (%s)"
+          % (name, r.max(), rs.max(), 100 * np.abs(a1 - 1).max(), 100 * total,
              ", ".join("%.1f" % (100 * e) for e in each)))
 
 

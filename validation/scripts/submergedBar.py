@@ -98,14 +98,17 @@ def harmonics(t, eta, nharm=3):
 
 
 def best_lag(t, eta, td, ed):
+    """The lag (within half a period) that best aligns eta with the data,
+    and the RMSE there"""
     lags = np.linspace(-T / 2, T / 2, 2021)
     err = [np.sqrt(np.mean((np.interp(td + s, t, eta) - ed) ** 2)) for s in lags]
-    return lags[int(np.argmin(err))]
+    i = int(np.argmin(err))
+    return lags[i], err[i]
 
 
 def compare(name, t, series, data):
     td4, ed4 = data[4]
-    lag = best_lag(t, series[4], td4, ed4)
+    lag, _ = best_lag(t, series[4], td4, ed4)
     rows = []
     for n in MEASURED:
         td, ed = data[n]
@@ -114,13 +117,11 @@ def compare(name, t, series, data):
         hd = harmonics(td, ed)
         hn = harmonics(td, num)
         # this gauge's own best lag, against gauge 4's: the phase error
-        # gathered on the way (positive: the numerical wave arrives late)
-        own = best_lag(t, series[n], td, ed) - lag
-        # the RMSE once that phase error is taken out: what is left is the
-        # wave's shape (heights and harmonics), not its timing
-        num = np.interp(td + lag + own, t, series[n])
-        shape = np.sqrt(np.mean((num - ed) ** 2)) / H
-        rows.append((n, rmse, hn, hd, own, shape))
+        # gathered on the way (positive: the numerical wave arrives late),
+        # and the RMSE at it: what is left is the wave's shape (heights and
+        # harmonics), not its timing
+        own, shape = best_lag(t, series[n], td, ed)
+        rows.append((n, rmse, hn, hd, own - lag, shape / H))
     return lag, rows
 
 

@@ -185,6 +185,35 @@ def read_ledger(path):
 NOT_LEDGER = {"dir", "label", "fromLedger", "isReference"}
 
 
+def ledger_origins(points):
+    """Where the ledger's points come from, one clause a source: "; N of
+    them: <carriedFrom>" for the points a report carried over, and "; N of
+    them runs of their own, finished <dates> at commits <commits>" for those
+    their runs recorded; the counts only where there is more than one
+    source."""
+    groups = {}
+    for x in points:
+        groups.setdefault(x.get("carriedFrom"), []).append(x)
+    own = groups.pop(None, [])
+    many = len(groups) + bool(own) > 1
+    out = ["; %s%s" % ("%d of them: " % len(g) if many else "", c)
+           for c, g in sorted(groups.items())]
+    if own:
+        stamps = sorted(x["finishedAt"] for x in own if x.get("finishedAt"))
+        # a point of several draws lists their commits with commas
+        commits = sorted(set(c for x in own
+                             for c in str(x.get("commit", "")).split(",") if c))
+        out.append("; %s%s%s" % (
+            ("%d of them " % len(own) if many else "")
+            + ("a run of its own" if len(own) == 1 else "runs of their own"),
+            ", finished %s" % (stamps[0] if stamps[0] == stamps[-1]
+                               else "%s to %s" % (stamps[0], stamps[-1]))
+            if stamps else "",
+            " at commit%s %s" % ("s" if len(commits) > 1 else "", ", ".join(commits))
+            if commits else ""))
+    return "".join(out)
+
+
 def write_ledger(path, cases, ledger):
     """The ledger anew: the points of cases, then the old lines of cases
     not reported (in the order they had)."""
@@ -464,9 +493,9 @@ def reproducibility(top):
                 break
     mem = sh("awk '/MemTotal/ {printf \"%.1f GiB\", $2/1048576}' /proc/meminfo")
     commit = sh("git -C '%s' rev-parse --short HEAD" % top)
-    # changes other than the report's own files
+    # changes other than the report's own files (its ledger too)
     dirty = sh("git -C '%s' status --porcelain --untracked-files=no -- . "
-               "':!validation/REPORT.md' ':!validation/figures'" % top)
+               "':!validation/REPORT.md' ':!validation/figures' ':!validation/ledger'" % top)
     return [
         "| | |", "|---|---|",
         "| OpenFOAM | %s (%s), %s |" % (os.environ.get("WM_PROJECT_VERSION", "?"),
@@ -594,8 +623,7 @@ def main(argv=None):
                 "validation/results/%s/ giving them (their runs made on an earlier "
                 "machine, or removed since)%s." % (
                     sum(1 for x in runs if x.get("fromLedger")), a.mode, a.mode,
-                    "".join(sorted(set("; " + x["carriedFrom"] for x in runs
-                                       if x.get("carriedFrom"))))), ""]
+                    ledger_origins([x for x in runs if x.get("fromLedger")])), ""]
     out += ["## What the runs were made with", ""] + reproducibility(top) + [""]
 
     # a point of several draws stands for that many runs of its mean times

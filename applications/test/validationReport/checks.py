@@ -149,6 +149,12 @@ def check_ledger(top, run):
     if rows != want:
         problems.append("with interFoam's finer run made again: errors %s, expected %s"
                         % (rows, want))
+    # the report says how many of its points are the ledger's: all four
+    # from the ledger alone, three once a run is made again
+    for text, n in ((again, 4), (rerun, 3)):
+        if "%d of these points are" % n not in text:
+            problems.append("the report does not say %d of its points are the "
+                            "ledger's" % n)
     lines = [json.loads(l) for l in open(ledger)]
     if sorted((x["solver"], x["res"], x["error"]) for x in lines) != sorted(
             [("interFoam", "1", "9"), ("interFoam", "2", "2"),
@@ -158,7 +164,8 @@ def check_ledger(top, run):
     print("%s: ledger: %s" % ("FAIL" if problems else "PASS", "; ".join(problems) or
           "the report from the ledger alone has the runs' table, ratios and "
           "figures (%d lines the same); a run made again replaces its point "
-          "(interFoam fine 3 -> 2 %%), the other three stay" % len(report_rows(first))))
+          "(interFoam fine 3 -> 2 %%), the other three stay, and the report "
+          "counts the ledger's points (4, then 3)" % len(report_rows(first))))
     return 1 if problems else 0
 
 

@@ -185,6 +185,20 @@ def read_ledger(path):
 NOT_LEDGER = {"dir", "label", "fromLedger", "isReference"}
 
 
+def finished(points):
+    """When and at which commits the points' runs ended: the span ("A", or
+    "A to B"; "" where none is recorded) and the commits, sorted (a point of
+    several draws has its first and last end and its draws' commits joined
+    by commas)."""
+    stamps = sorted(x[k] for x in points for k in ("finishedAt", "lastFinishedAt")
+                    if x.get(k))
+    commits = sorted(set(c for x in points if x.get("commit")
+                         for c in str(x["commit"]).split(",")))
+    span = "" if not stamps else stamps[0] if stamps[0] == stamps[-1] \
+        else "%s to %s" % (stamps[0], stamps[-1])
+    return span, commits
+
+
 def ledger_origins(points):
     """Where the ledger's points come from, one clause a source: "; N of
     them: <carriedFrom>" for the points a report carried over, and "; N of
@@ -199,16 +213,11 @@ def ledger_origins(points):
     out = ["; %s%s" % ("%d of them: " % len(g) if many else "", c)
            for c, g in sorted(groups.items())]
     if own:
-        stamps = sorted(x["finishedAt"] for x in own if x.get("finishedAt"))
-        # a point of several draws lists their commits with commas
-        commits = sorted(set(c for x in own
-                             for c in str(x.get("commit", "")).split(",") if c))
+        span, commits = finished(own)
         out.append("; %s%s%s" % (
             ("%d of them " % len(own) if many else "")
             + ("a run of its own" if len(own) == 1 else "runs of their own"),
-            ", finished %s" % (stamps[0] if stamps[0] == stamps[-1]
-                               else "%s to %s" % (stamps[0], stamps[-1]))
-            if stamps else "",
+            ", finished %s" % span if span else "",
             " at commit%s %s" % ("s" if len(commits) > 1 else "", ", ".join(commits))
             if commits else ""))
     return "".join(out)
@@ -605,19 +614,15 @@ def main(argv=None):
     runs = [x for c in cases for x in c["runs"]]
     parallel = ["%s %s %s on %d processes" % (c["name"], x["solver"], x["label"], num(x, "processes"))
                 for c in cases for x in c["runs"] if num(x, "processes") > 1]
-    stamps = sorted(x[k] for x in runs for k in ("finishedAt", "lastFinishedAt")
-                    if k in x)
-    commits = sorted(set(c for x in runs if x.get("commit")
-                         for c in x["commit"].split(",")))
+    span, commits = finished(runs)
     n_stamped = sum(1 for x in runs if "finishedAt" in x)
     out += ["Mode **%s**%s.%s" % (
         a.mode, " (coarse resolutions, short times: a check in minutes, "
         "not the converged answer; `validation/Allrun -full` for that)"
         if a.mode == "quick" else "",
         " Runs finished %s, at commit %s%s." % (
-            stamps[0] if stamps[0] == stamps[-1] else "%s to %s" % (stamps[0], stamps[-1]),
-            ", ".join(commits) or "unrecorded", recorded(n_stamped, len(runs)))
-        if stamps else ""), ""]
+            span, ", ".join(commits) or "unrecorded", recorded(n_stamped, len(runs)))
+        if span else ""), ""]
     if any(x.get("fromLedger") for x in runs):
         out += ["%d of these points are validation/ledger/%s.jsonl's, no run under "
                 "validation/results/%s/ giving them (their runs made on an earlier "

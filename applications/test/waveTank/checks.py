@@ -6,6 +6,7 @@
     checks.py sloshing CASE --h --L --a
     checks.py absorption CASE_WITH CASE_WITHOUT --T
     checks.py flume CASE --H --T --h --x0 --gauge N --tolH --tolT
+    checks.py solitary CASE --A --h
 """
 
 import argparse
@@ -17,6 +18,7 @@ import numpy as np
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "..", "..", "validation", "scripts"))
 import waveAnalysis as wa  # noqa: E402
+import solitaryWave  # noqa: E402
 
 nFail = 0
 
@@ -169,6 +171,36 @@ def flume(args):
           "(largest %d; limit %.1f)" % (pushed, last[:, 3].max(), args.maxPushed))
 
 
+def solitary(args):
+    """A solitary wave's speed against Fenton's (1972) for the crest height
+    the gauges measure, and that height against the paddle's A."""
+    c, a, cf, x, times, heights = solitaryWave.speed(args.case, args.h, 3, 9)
+    for xi, ti, hi in zip(x, times, heights):
+        print("# gauge x %.1f m: crest at %.4f s, height %.5f m" % (xi, ti, hi))
+    # Over gauges 3-9 (6 m, 5.5 s) the wave runs within 0.4% of Fenton's
+    # speed on these 0.04 x 0.01 m cells and on 0.02 x 0.005 m
+    # (2026-12-24). 1% is 0.055 s over the 6 m, half the lag of picinFoam's
+    # crest at the Beji & Battjes bar's gauge 7: a solver whose crests run
+    # that much slow or fast at A/h = 0.2 fails. At A/h = 0.2 a 1% speed is
+    # the speed of a 20% different crest, so the check is on the wave's
+    # nonlinear speed, not on its height.
+    err = c / cf - 1
+    check("solitary.speed", abs(err) < args.tolSpeed,
+          "crest speed %.4f m/s over x = %.0f-%.0f m against Fenton's %.4f m/s for "
+          "the crest height there, %.4f m (%+.2f%%, limit %.0f%%)"
+          % (c, x[2], x[8], cf, a, 100 * err, 100 * args.tolSpeed))
+    # Crest heights 0.0187-0.0206 m at the 2 cells per height of these
+    # cells: Goring's first-order path makes a wave within 7% of A that
+    # neither grows nor decays beyond the cells' scatter; 10% of A is
+    # 1 mm, a tenth of a cell
+    dev = np.abs(heights[2:9] / args.A - 1).max()
+    check("solitary.height", dev < args.tolHeight,
+          "crest heights %.4f-%.4f m at x = %.0f-%.0f m against the paddle's A = %.3f m "
+          "(largest deviation %.1f%%, limit %.0f%%)"
+          % (heights[2:9].min(), heights[2:9].max(), x[2], x[8], args.A, 100 * dev,
+             100 * args.tolHeight))
+
+
 def main():
     ap = argparse.ArgumentParser()
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -195,6 +227,12 @@ def main():
     p.add_argument("--tolT", type=float, default=0.01)
     p.add_argument("--maxPushed", type=float, default=10)
     p.set_defaults(func=flume)
+    p = sub.add_parser("solitary"); p.add_argument("case")
+    for a in ("--A", "--h"):
+        p.add_argument(a, type=float, required=True)
+    p.add_argument("--tolSpeed", type=float, default=0.01)
+    p.add_argument("--tolHeight", type=float, default=0.10)
+    p.set_defaults(func=solitary)
     args = ap.parse_args()
     try:
         args.func(args)

@@ -3,8 +3,15 @@
 """Beji & Battjes (1993) submerged bar, case A: picinFoam (and its
 interFoam twin) against the measured surface elevation at gauges 4-11.
 
-    submergedBar.py --pic CASE [--inter CASE] [--data DIR] [--plot PNG]
+    submergedBar.py [--pic CASE] [--inter CASE] [--series FILE --series-name NAME]
+                    [--data DIR | --reference FILE] [--plot PNG]
                     [--wall-pic S] [--wall-inter S]
+
+--series adds another model's run: a text file whose columns are the time
+(s) and the surface elevation (m) at gauges 4-11 ('#' lines are comments),
+as validation/submergedBar/Allbasilisk writes Basilisk's. --reference
+compares the runs with such a series instead of the measured data: the
+reference's series over the data's window, 33-39 s of its own time.
 
 For each solver and gauge: the RMSE of the surface elevation over the
 measured window (t = 33-39 s) as a fraction of H = 0.02 m, and the
@@ -42,6 +49,7 @@ OMEGA = 2 * np.pi / T
 DEPTH = 0.4
 GAUGE_X = [2.0, 4.0, 5.2, 10.5, 12.5, 13.5, 14.5, 15.7, 17.3, 19.0, 21.0]
 MEASURED = range(4, 12)           # gauges with data (1-based)
+DATA_WINDOW = (33.0, 39.0)        # the measured series' span (s)
 THICKNESS = 0.02                  # interFoam mesh thickness (m)
 
 
@@ -68,6 +76,23 @@ def column_width(case):
     xs = [float(v.split()[0]) for v in re.findall(r"\(([^()]*)\)", verts)]
     nx = int(re.search(r"hex\s*\([^)]*\)\s*\(\s*(\d+)", s).group(1))
     return (max(xs) - min(xs)) / nx
+
+
+def read_series(path):
+    """Another model's gauges 4-11: time and elevation columns."""
+    d = np.loadtxt(path, comments="#")
+    if d.ndim != 2 or d.shape[1] != 1 + len(MEASURED):
+        raise ValueError("%s: %d columns, expected the time and gauges 4-11 (%d)"
+                         % (path, d.shape[1] if d.ndim == 2 else 1, 1 + len(MEASURED)))
+    t = d[:, 0]
+    return t, {n: d[:, j + 1] for j, n in enumerate(MEASURED)}
+
+
+def reference_as_data(path):
+    """A model's series as the data: its samples within the data's window."""
+    t, series = read_series(path)
+    m = (t >= DATA_WINDOW[0]) & (t <= DATA_WINDOW[1])
+    return {n: (t[m], series[n][m]) for n in MEASURED}
 
 
 def read_inter(case):
@@ -138,7 +163,7 @@ def harmonic_error(rows):
     return total, each
 
 
-def report(name, lag, rows, wall):
+def report(name, lag, rows, wall, against="the data"):
     print("# %s: time lag %.3f s (aligns gauge 4)%s" % (
         name, lag, "" if wall is None else "; wall time %.0f s" % wall))
     print("# gauge  x(m)  RMSE/H   A1/A1data A2/A2data A3/A3data   A1data A2data A3data (m)"
@@ -151,22 +176,22 @@ def report(name, lag, rows, wall):
     rs = np.array([x[5] for x in rows[:5]])
     a1 = np.array([x[2][0] / x[3][0] for x in rows])
     total, each = harmonic_error(rows)
-    print("%s summary: RMSE/H at gauges 4-8 max %.3f (target 0.15; %.3f with each "
-          "gauge's own lag); first harmonic within %.1f%% of the data at every gauge "
-          "(target 10%%); harmonics 1-3 at gauges 4-11 %.1f%% from the data's (%s)"
-          % (name, r.max(), rs.max(), 100 * np.abs(a1 - 1).max(), 100 * total,
+    print("%s summary against %s: RMSE/H at gauges 4-8 max %.3f (target 0.15; %.3f "
+          "with each gauge's own lag); first harmonic within %.1f%% at every gauge "
+          "(target 10%%); harmonics 1-3 at gauges 4-11 %.1f%% from the reference's (%s)"
+          % (name, against, r.max(), rs.max(), 100 * np.abs(a1 - 1).max(), 100 * total,
              ", ".join("%.1f" % (100 * e) for e in each)))
 
 
-def plot(path, data, runs):
+def plot(path, data, runs, data_name="Beji & Battjes (1993)"):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(4, 2, figsize=(11, 10), sharex=True)
     for ax, n in zip(axes.T.flat, MEASURED):
         td, ed = data[n]
-        ax.plot(td, 100 * ed, "ko", ms=3, label="Beji & Battjes (1993)")
-        for (name, t, series, lag), style in zip(runs, ("C0-", "C3--")):
+        ax.plot(td, 100 * ed, "ko", ms=3, label=data_name)
+        for (name, t, series, lag), style in zip(runs, ("C0-", "C3--", "C2-.")):
             m = (t >= td[0] + lag - 0.5) & (t <= td[-1] + lag + 0.5)
             ax.plot(t[m] - lag, 100 * series[n][m], style, lw=1.2, label=name)
         ax.set_title("gauge %d, x = %.1f m" % (n, GAUGE_X[n - 1]), fontsize=9)
@@ -181,28 +206,36 @@ def plot(path, data, runs):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--pic", required=True)
+    ap.add_argument("--pic")
     ap.add_argument("--inter")
+    ap.add_argument("--series")
+    ap.add_argument("--series-name", default="model")
     ap.add_argument("--data", default=os.path.join(here, "..", "..", "..", "shared", "cases",
                                                    "data", "beji-battjes"))
+    ap.add_argument("--reference")
     ap.add_argument("--plot")
     ap.add_argument("--wall-pic", type=float)
     ap.add_argument("--wall-inter", type=float)
     a = ap.parse_args()
+    if not (a.pic or a.inter or a.series):
+        ap.error("give at least one of --pic, --inter, --series")
 
-    data = read_data(a.data)
+    data = reference_as_data(a.reference) if a.reference else read_data(a.data)
     runs = []
-    t, s = read_pic(a.pic)
-    lag, rows = compare("picinFoam", t, s, data)
-    report("picinFoam", lag, rows, a.wall_pic)
-    runs.append(("picinFoam", t, s, lag))
-    if a.inter:
-        t, s = read_inter(a.inter)
-        lag, rows = compare("interFoam", t, s, data)
-        report("interFoam", lag, rows, a.wall_inter)
-        runs.append(("interFoam", t, s, lag))
+    for name, path, reader, wall in (("picinFoam", a.pic, read_pic, a.wall_pic),
+                                     ("interFoam", a.inter, read_inter, a.wall_inter),
+                                     (a.series_name, a.series, read_series, None)):
+        if not path:
+            continue
+        t, s = reader(path)
+        lag, rows = compare(name, t, s, data)
+        report(name, lag, rows, wall,
+               os.path.basename(a.reference) if a.reference else "the data")
+        runs.append((name, t, s, lag))
     if a.plot:
-        plot(a.plot, data, runs)
+        plot(a.plot, data, runs,
+             "reference: " + os.path.basename(a.reference) if a.reference
+             else "Beji & Battjes (1993)")
 
 
 if __name__ == "__main__":

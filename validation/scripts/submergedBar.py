@@ -178,7 +178,7 @@ def report(name, lag, rows, wall, against="the data"):
     total, each = harmonic_error(rows)
     print("%s summary against %s: RMSE/H at gauges 4-8 max %.3f (target 0.15; %.3f "
           "with each gauge's own lag); first harmonic within %.1f%% at every gauge "
-          "(target 10%%); harmonics 1-3 at gauges 4-11 %.1f%% from the reference's (%s)"
+          "(target 10%%); harmonics 1-3 at gauges 4-11 %.1f%% off (%s)"
           % (name, against, r.max(), rs.max(), 100 * np.abs(a1 - 1).max(), 100 * total,
              ", ".join("%.1f" % (100 * e) for e in each)))
 

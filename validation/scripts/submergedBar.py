@@ -24,6 +24,10 @@ measured gauge 4, as is customary (e.g. Basilisk's bar test); the lag is
 printed. So is each gauge's own best lag against it (the phase error
 gathered on the way) and the RMSE at that lag: the error of the wave's
 shape, its timing taken out.
+Then the RMSE with the one shift that fits all gauges best (common_lag):
+the same unknown time origin, estimated from gauges 4-11 instead of gauge 4
+alone, so that a phase error gathered over the bar is shared out instead of
+falling on the gauges furthest from gauge 4.
 
 The interFoam twin's gauges are the water volume V of one column of cells
 right of each gauge x (system/gauges): eta = (V - V0)/(dx dy), V0 the
@@ -150,6 +154,25 @@ def compare(name, t, series, data):
     return lag, rows
 
 
+# The one time shift fitted to all gauges is searched this far (s) either
+# side of gauge 4's: the waves' lags over the bar are below 0.15 s
+COMMON_LAG_RANGE = 0.3
+
+
+def common_lag(t, series, data, lag4):
+    """The one time shift that gives the least RMSE averaged over gauges
+    4-11 (the experiment's unknown time origin fitted to all gauges, as
+    Basilisk's bar test does by eye with its t0 = -0.24 s, instead of to
+    gauge 4 alone), and each gauge's RMSE / H at it."""
+    def rmse(lag):
+        return np.array([np.sqrt(np.mean((np.interp(data[n][0] + lag, t, series[n])
+                                          - data[n][1]) ** 2)) / H for n in MEASURED])
+    lags = lag4 + np.linspace(-COMMON_LAG_RANGE, COMMON_LAG_RANGE, 601)
+    means = [rmse(s).mean() for s in lags]
+    best = lags[int(np.argmin(means))]
+    return best, rmse(best)
+
+
 def harmonic_error(rows):
     """The first three harmonic amplitudes at gauges 4-11 against the
     data's: |A - A_data| / |A_data| over all of them (L2 norms), and the
@@ -229,8 +252,12 @@ def main():
             continue
         t, s = reader(path)
         lag, rows = compare(name, t, s, data)
-        report(name, lag, rows, wall,
-               os.path.basename(a.reference) if a.reference else "the data")
+        against = os.path.basename(a.reference) if a.reference else "the data"
+        report(name, lag, rows, wall, against)
+        common, r = common_lag(t, s, data, lag)
+        print("%s with one time shift fitted to all gauges (%+.3f s from gauge 4's): "
+              "RMSE/H at gauges 4-11 %s; max at 4-8 %.3f, mean %.3f"
+              % (name, common - lag, " ".join("%.3f" % x for x in r), r[:5].max(), r.mean()))
         runs.append((name, t, s, lag))
     if a.plot:
         plot(a.plot, data, runs,

@@ -4,7 +4,7 @@
 interFoam twin) against the measured surface elevation at gauges 4-11.
 
     submergedBar.py [--pic CASE] [--inter CASE] [--series FILE --series-name NAME]
-                    [--data DIR | --reference FILE] [--plot PNG]
+                    [--data DIR | --reference FILE [--reference-name NAME]] [--plot PNG]
                     [--wall-pic S] [--wall-inter S]
 
 --series adds another model's run: a text file whose columns are the time
@@ -236,6 +236,7 @@ def main():
     ap.add_argument("--data", default=os.path.join(here, "..", "..", "..", "shared", "cases",
                                                    "data", "beji-battjes"))
     ap.add_argument("--reference")
+    ap.add_argument("--reference-name", help="the reference's name (default: its file's)")
     ap.add_argument("--plot")
     ap.add_argument("--wall-pic", type=float)
     ap.add_argument("--wall-inter", type=float)
@@ -252,7 +253,8 @@ def main():
             continue
         t, s = reader(path)
         lag, rows = compare(name, t, s, data)
-        against = os.path.basename(a.reference) if a.reference else "the data"
+        against = ((a.reference_name or os.path.basename(a.reference)) if a.reference
+                   else "the data")
         report(name, lag, rows, wall, against)
         common, r = common_lag(t, s, data, lag)
         print("%s with one time shift fitted to all gauges (%+.3f s from gauge 4's): "
@@ -261,7 +263,7 @@ def main():
         runs.append((name, t, s, lag))
     if a.plot:
         plot(a.plot, data, runs,
-             "reference: " + os.path.basename(a.reference) if a.reference
+             (a.reference_name or os.path.basename(a.reference)) if a.reference
              else "Beji & Battjes (1993)")
 
 

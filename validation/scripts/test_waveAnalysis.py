@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Self-tests of waveAnalysis.py and waveInterFoamGauges.py on synthetic
-signals with known answers.
+"""Self-tests of waveAnalysis.py and waveInterFoamGauges.py, and of the
+solitary-wave and Beji & Battjes scripts (solitaryWave.py, submergedBar.py),
+on synthetic signals with known answers.
 
     /usr/bin/python3 validation/scripts/test_waveAnalysis.py
 
@@ -574,8 +575,71 @@ def test_stokes_phase():
           % (ps, own, lin))
 
 
+def test_solitary():
+    """Goring's paddle sweeps the solitary wave's volume, 2 A/kappa per unit
+    width over h: its stroke is 2 A/(kappa h) (RK4 on a 0.5 ms step, 1e-4
+    of it in the tail left at t = 12 s); crests() recovers a sech^2 crest's
+    arrival and height from random steps; Fenton's speed tends to
+    sqrt(g h)(1 + e/2) for a small e."""
+    import solitaryWave as sw
+    a, h = 0.02, 0.1
+    kappa = math.sqrt(3 * a / (4 * h ** 3))
+    t, x = sw.goring_trajectory(a, h)
+    stroke = 2 * a / (kappa * h)
+    check("solitary paddle stroke", abs(x[-1] / stroke - 1) < 1e-3,
+          "%.5f m against 2 A/(kappa h) = %.5f m" % (x[-1], stroke))
+    c = 1.08
+    ts = nonuniform_times(12, 0.004, 0.012, 11)
+    xs = np.array([3.0, 6.0, 9.0])
+    eta = np.array([a / np.cosh(kappa * (xg - c * (ts - 1.5))) ** 2 for xg in xs]).T
+    times, heights = sw.crests(ts, eta)
+    want = 1.5 + xs / c
+    check("solitary crests", np.abs(times - want).max() < 1e-3
+          and np.abs(heights / a - 1).max() < 2e-3,
+          "arrivals off by %.2g s, heights by %.2g of A at 4-12 ms steps"
+          % (np.abs(times - want).max(), np.abs(heights / a - 1).max()))
+    e = 1e-3
+    small = sw.fenton_speed(e * h, h) / math.sqrt(sw.G * h)
+    check("solitary Fenton small e", abs(small - (1 + e / 2)) < 2 * e ** 2,
+          "c/sqrt(g h) = %.7f at e = %g" % (small, e))
+
+
+def test_bar_lags():
+    """submergedBar.py's two alignments on synthetic gauges: a model whose
+    every gauge is the data delayed by 0.2 s gives that lag both ways and
+    no RMSE; with gauges 5-11 a further 0.08 s late, gauge 4's lag stays
+    0.2 s, the one shift fitted to all gauges is the seven late ones', and
+    their RMSE vanishes there."""
+    import submergedBar as sb
+    td = np.arange(33.0, 39.0, 0.085)
+    tm = nonuniform_times(40, 0.005, 0.02, 5)
+
+    def wave(t, n):
+        p = sb.OMEGA * t - 0.7 * n
+        return 0.01 * np.cos(p) + 0.004 * np.cos(2 * p + 0.3 * n) + 0.002 * np.cos(3 * p)
+
+    data = {n: (td, wave(td, n)) for n in sb.MEASURED}
+    for late, name in ((0.0, "uniform"), (0.08, "gauges 5-11 late")):
+        model = {n: wave(tm - 0.2 - (late if n > 4 else 0.0), n) for n in sb.MEASURED}
+        lag4, rows = sb.compare("synthetic", tm, model, data)
+        common, rmse = sb.common_lag(tm, model, data, lag4)
+        r4 = np.array([r[1] for r in rows])
+        if late == 0:
+            ok = abs(lag4 - 0.2) < 2e-3 and abs(common - 0.2) < 2e-3 and r4.max() < 0.01
+        else:
+            # seven of the eight gauges agree at 0.28 s: the mean RMSE,
+            # a sum of distances, is least there
+            ok = (abs(lag4 - 0.2) < 2e-3 and abs(common - lag4 - late) < 2e-3
+                  and rmse[1:].max() < 0.01 < r4[1:].min())
+        check("submergedBar lags, %s" % name, ok,
+              "gauge-4 lag %.3f s, common %.3f s; RMSE/H at gauges 5-11 max %.3f, "
+              "with the common shift %.3f" % (lag4, common, r4[1:].max(), rmse[1:].max()))
+
+
 def main():
     with tempfile.TemporaryDirectory(prefix="waveAnalysis_test_") as tmp:
+        test_solitary()
+        test_bar_lags()
         test_theory()
         test_stokes_phase()
         test_near_field()

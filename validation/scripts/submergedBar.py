@@ -126,11 +126,17 @@ def harmonics(t, eta, nharm=3):
     return [np.hypot(c[2 * k - 1], c[2 * k]) for k in range(1, nharm + 1)]
 
 
+def rmse_at(t, eta, td, ed, lag):
+    """The RMSE (m) of the series eta(t), shifted by lag, at the data's
+    times td against the data's elevations ed"""
+    return np.sqrt(np.mean((np.interp(td + lag, t, eta) - ed) ** 2))
+
+
 def best_lag(t, eta, td, ed):
     """The lag (within half a period) that best aligns eta with the data,
     and the RMSE there"""
     lags = np.linspace(-T / 2, T / 2, 2021)
-    err = [np.sqrt(np.mean((np.interp(td + s, t, eta) - ed) ** 2)) for s in lags]
+    err = [rmse_at(t, eta, td, ed, s) for s in lags]
     i = int(np.argmin(err))
     return lags[i], err[i]
 
@@ -142,7 +148,7 @@ def compare(name, t, series, data):
     for n in MEASURED:
         td, ed = data[n]
         num = np.interp(td + lag, t, series[n])
-        rmse = np.sqrt(np.mean((num - ed) ** 2)) / H
+        rmse = rmse_at(t, series[n], td, ed, lag) / H
         hd = harmonics(td, ed)
         hn = harmonics(td, num)
         # this gauge's own best lag, against gauge 4's: the phase error
@@ -165,8 +171,7 @@ def common_lag(t, series, data, lag4):
     Basilisk's bar test does by eye with its t0 = -0.24 s, instead of to
     gauge 4 alone), and each gauge's RMSE / H at it."""
     def rmse(lag):
-        return np.array([np.sqrt(np.mean((np.interp(data[n][0] + lag, t, series[n])
-                                          - data[n][1]) ** 2)) / H for n in MEASURED])
+        return np.array([rmse_at(t, series[n], *data[n], lag) / H for n in MEASURED])
     lags = lag4 + np.linspace(-COMMON_LAG_RANGE, COMMON_LAG_RANGE, 601)
     means = [rmse(s).mean() for s in lags]
     best = lags[int(np.argmin(means))]

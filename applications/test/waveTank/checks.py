@@ -174,7 +174,11 @@ def flume(args):
 def solitary(args):
     """A solitary wave's speed against Fenton's (1972) for the crest height
     the gauges measure, and that height against the paddle's A."""
-    c, a, cf, x, times, heights = solitaryWave.speed(args.case, args.h, 3, 9)
+    # gauges 3-9 of the case's nine (x = 3-9 m): the first two see the
+    # wave still forming from Goring's first-order path
+    first, last = 3, 9
+    c, a, cf, x, times, heights = solitaryWave.speed(args.case, args.h, first, last)
+    sel = slice(first - 1, last)
     for xi, ti, hi in zip(x, times, heights):
         print("# gauge x %.1f m: crest at %.4f s, height %.5f m" % (xi, ti, hi))
     # Over gauges 3-9 (6 m, 5.5 s) the wave runs within 0.4% of Fenton's
@@ -188,16 +192,16 @@ def solitary(args):
     check("solitary.speed", abs(err) < args.tolSpeed,
           "crest speed %.4f m/s over x = %.0f-%.0f m against Fenton's %.4f m/s for "
           "the crest height there, %.4f m (%+.2f%%, limit %.0f%%)"
-          % (c, x[2], x[8], cf, a, 100 * err, 100 * args.tolSpeed))
+          % (c, x[sel][0], x[sel][-1], cf, a, 100 * err, 100 * args.tolSpeed))
     # Crest heights 0.0187-0.0206 m at the 2 cells per height of these
     # cells: Goring's first-order path makes a wave within 7% of A that
     # neither grows nor decays beyond the cells' scatter; 10% of A is
     # 1 mm, a tenth of a cell
-    dev = np.abs(heights[2:9] / args.A - 1).max()
+    dev = np.abs(heights[sel] / args.A - 1).max()
     check("solitary.height", dev < args.tolHeight,
           "crest heights %.4f-%.4f m at x = %.0f-%.0f m against the paddle's A = %.3f m "
           "(largest deviation %.1f%%, limit %.0f%%)"
-          % (heights[2:9].min(), heights[2:9].max(), x[2], x[8], args.A, 100 * dev,
+          % (heights[sel].min(), heights[sel].max(), x[sel][0], x[sel][-1], args.A, 100 * dev,
              100 * args.tolHeight))
 
 

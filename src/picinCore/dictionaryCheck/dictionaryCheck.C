@@ -146,16 +146,11 @@ Foam::wordList Foam::dictionaryCheck::writeFileKeywords()
 }
 
 
-Foam::label Foam::dictionaryCheck::warnWriteFileObject
-(
-    const dictionary& dict,
-    const UList<word>& known
-)
+Foam::wordList Foam::dictionaryCheck::writeFileObjectKeywords()
 {
-    dictionaryCheck check(dict, functionObjectKeywords());
-    check.add(writeFileKeywords());
-    check.add(known);
-    return check.warn();
+    wordList keys(functionObjectKeywords());
+    keys.append(writeFileKeywords());
+    return keys;
 }
 
 

@@ -16,19 +16,20 @@ Description
     line, and the nearest known entry by edit distance (insertions,
     deletions, substitutions and transpositions of neighbours).
 
-    The known entries are gathered where the dictionary is checked, from
-    the classes that read them (each declares its own, e.g.
-    picinParticles::keywords()), so the list stays true when entries are
-    added. Sub-dictionaries (FLIPCoeffs) are entries like any other.
+    The known entries are those read: dictionaryReader records every
+    keyword the code asks for and checks its dictionary with them, so the
+    list cannot drift from the reads. Sub-dictionaries (FLIPCoeffs) are
+    entries like any other.
 
     \verbatim
-        dictionaryCheck check(dict, picinSolver::keywords());
-        check.add(picinParticles::keywords());
-        check.warn();
+        const dictionaryReader dict(coeffsDict);
+        ratio_ = dict.getOrDefault<scalar>("ratio", 0.97);
+        dict.warn();
     \endverbatim
 
-    For function objects, functionObjectKeywords() are the entries every
-    function object may have, writeFileKeywords() those of writeFile.
+    The only lists are those of the entries OpenFOAM's own classes read
+    from a function object's dictionary: functionObjectKeywords() (every
+    function object), writeFileKeywords() (functionObjects::writeFile).
 
 SourceFiles
     dictionaryCheck.C
@@ -101,14 +102,9 @@ public:
         //- The entries of functionObjects::writeFile
         static wordList writeFileKeywords();
 
-        //- Warn about the entries of a writing function object's
-        //  dictionary that neither it (known) nor functionObject and
-        //  writeFile read; returns their number
-        static label warnWriteFileObject
-        (
-            const dictionary& dict,
-            const UList<word>& known
-        );
+        //- Both: the entries OpenFOAM reads from the dictionary of a
+        //  function object that writes files
+        static wordList writeFileObjectKeywords();
 };
 
 

@@ -43,17 +43,13 @@ static const scalar deepFraction = 0.25;
 
 } // End namespace Foam
 
-// * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
-
-Foam::wordList Foam::freeSurface::keywords()
-{
-    return wordList({"thetaMin", "invertKernel"});
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::freeSurface::freeSurface(const uniformGrid& grid, const dictionary& dict)
+Foam::freeSurface::freeSurface
+(
+    const uniformGrid& grid,
+    const dictionaryReader& dict
+)
 :
     grid_(grid),
     thetaMin_(dict.getOrDefault<scalar>("thetaMin", 0.01)),

@@ -61,6 +61,7 @@ SourceFiles
 #include "uniformGrid.H"
 #include "gridStencil.H"
 #include "volFields.H"
+#include "dictionaryReader.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -277,13 +278,8 @@ public:
 
     // Constructors
 
-        freeSurface(const uniformGrid& grid, const dictionary& dict);
-
-
-    // Static Functions
-
-        //- The entries of constant/picinProperties read here
-        static wordList keywords();
+        //- From constant/picinProperties
+        freeSurface(const uniformGrid& grid, const dictionaryReader& dict);
 
 
     // Member Functions

@@ -42,7 +42,7 @@ const Foam::scalar Foam::picinParticles::refillFaceGap = 0.05;
 Foam::picinParticles::picinParticles
 (
     const uniformGrid& grid,
-    const dictionary& dict
+    const dictionaryReader& dict
 )
 :
     grid_(grid),
@@ -100,18 +100,6 @@ Foam::picinParticles::picinParticles
     }
     count_.setSize(grid_.nIndex(), 0);
     start_.setSize(grid_.nIndex() + 1, 0);
-}
-
-
-// * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
-
-Foam::wordList Foam::picinParticles::keywords()
-{
-    return wordList
-    ({
-        "cloudName", "particlesPerCell", "jitter", "minParticlesPerCell",
-        "maxParticlesPerCell", "reseed", "seed"
-    });
 }
 
 

@@ -56,6 +56,7 @@ SourceFiles
 #include "tensor.H"
 #include "Random.H"
 #include "volFields.H"
+#include "dictionaryReader.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -160,14 +161,8 @@ public:
 
     // Constructors
 
-        //- Construct from dictionary (no particles yet)
-        picinParticles(const uniformGrid& grid, const dictionary& dict);
-
-
-    // Static Functions
-
-        //- The entries of constant/picinProperties read here
-        static wordList keywords();
+        //- Construct from constant/picinProperties (no particles yet)
+        picinParticles(const uniformGrid& grid, const dictionaryReader& dict);
 
 
     // Member Functions

@@ -10,7 +10,6 @@ License
 #include "picinSolver.H"
 #include "zeroGradientFvPatchFields.H"
 #include "cloud.H"
-#include "dictionaryCheck.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -347,6 +346,7 @@ void Foam::picinSolver::initParticles()
             << " more left out of cut cells";
     }
     Info<< ")" << endl;
+
 }
 
 
@@ -507,36 +507,43 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
 :
     IOdictionary(picinPropertiesIO(mesh)),
     mesh_(mesh),
+    properties_(*this),
     grid_(mesh),
     g_(readGravity(mesh)),
     rho_(1000),
     nu_(0),
     rhoAir_(0),
     ghRef_(0),
-    phaseName_(getOrDefault<word>("phase", "water")),
+    phaseName_(properties_.getOrDefault<word>("phase", "water")),
     adjustTimeStep_(true),
     maxCo_(0.5),
     maxDeltaT_(GREAT),
     advectionOrder_(2),
-    advectionCo_(getOrDefault<scalar>("advectionCo", 1)),
-    nExtrapolate_(getOrDefault<label>("extrapolationLayers", -1)),
-    densityRelax_(getOrDefault<scalar>("densityCorrection", 0.05)),
-    densityCarryVelocity_(getOrDefault<bool>("densityCarryVelocity", true)),
+    advectionCo_(properties_.getOrDefault<scalar>("advectionCo", 1)),
+    nExtrapolate_(properties_.getOrDefault<label>("extrapolationLayers", -1)),
+    densityRelax_(properties_.getOrDefault<scalar>("densityCorrection", 0.05)),
+    densityCarryVelocity_
+    (
+        properties_.getOrDefault<bool>("densityCarryVelocity", true)
+    ),
     volume0_(-1),
     volumeNow_(-1),
     leftVolumeNow_(0),
     volumeIndex_(-1),
-    writeParticleFraction_(getOrDefault<bool>("writeParticleFraction", false)),
-    centredKick_(getOrDefault<bool>("centredKick", true)),
+    writeParticleFraction_
+    (
+        properties_.getOrDefault<bool>("writeParticleFraction", false)
+    ),
+    centredKick_(properties_.getOrDefault<bool>("centredKick", true)),
     lastDeltaT_(-1),
     kickDeltaT_(0),
-    particles_(grid_, *this),
+    particles_(grid_, properties_),
     solids_(grid_),
     U_(solids_),
-    surface_(grid_, *this),
+    surface_(grid_, properties_),
     projection_(grid_),
-    viscous_(grid_, *this),
-    transfer_(particleTransfer::New(grid_, *this)),
+    viscous_(grid_, properties_),
+    transfer_(particleTransfer::New(grid_, properties_)),
     Uc_
     (
         IOobject
@@ -660,7 +667,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
         readRestartState();
     }
 
-    const word adv(getOrDefault<word>("advection", "RK2"));
+    const word adv(properties_.getOrDefault<word>("advection", "RK2"));
     if (adv == "RK2")
     {
         advectionOrder_ = 2;
@@ -710,12 +717,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     solids_.boundaries().report(Info);
 
     // Misspelt entries would be ignored and their defaults used
-    dictionaryCheck check(*this, keywords());
-    check.add(picinParticles::keywords());
-    check.add(freeSurface::keywords());
-    check.add(particleTransfer::keywords());
-    check.add(viscousDiffusion::keywords());
-    check.warn();
+    properties_.warn();
 
     initParticles();
 
@@ -746,17 +748,6 @@ Foam::picinSolver::~picinSolver()
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-Foam::wordList Foam::picinSolver::keywords()
-{
-    return wordList
-    ({
-        "phase", "extrapolationLayers", "densityCorrection",
-        "densityCarryVelocity", "writeParticleFraction", "centredKick",
-        "advection"
-    });
-}
-
 
 Foam::picinSolver& Foam::picinSolver::New
 (

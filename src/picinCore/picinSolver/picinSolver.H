@@ -122,6 +122,7 @@ SourceFiles
 #define picinSolver_H
 
 #include "IOdictionary.H"
+#include "dictionaryReader.H"
 #include "uniformGrid.H"
 #include "solidGeometry.H"
 #include "faceVelocity.H"
@@ -165,6 +166,10 @@ private:
     // Private Data
 
         fvMesh& mesh_;
+
+        //- The reads of constant/picinProperties, each recorded: the
+        //  entries that none read are warned about
+        const dictionaryReader properties_;
 
         //- Uniform grid addressing
         uniformGrid grid_;
@@ -445,10 +450,6 @@ public:
 
             const fvMesh& mesh() const { return mesh_; }
             const uniformGrid& grid() const { return grid_; }
-
-            //- The entries of constant/picinProperties read here (the
-            //  other classes reading it declare theirs)
-            static wordList keywords();
 
             //- The picinSolver of a mesh; FatalIOError naming dict when
             //  the case is not run by picinFoam

@@ -8,6 +8,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "uniformGrid.H"
+#include "dictionaryReader.H"
 #include "emptyPolyPatch.H"
 #include "wedgePolyPatch.H"
 #include "coupledPolyPatch.H"
@@ -373,7 +374,7 @@ Foam::uniformGrid::uniformGrid(const fvMesh& mesh, const scalar tol)
 
 Foam::direction Foam::uniformGrid::readAxis
 (
-    const dictionary& dict,
+    const dictionaryReader& dict,
     const word& key
 )
 {

@@ -53,6 +53,8 @@ SourceFiles
 namespace Foam
 {
 
+class dictionaryReader;
+
 /*---------------------------------------------------------------------------*\
                          Class uniformGrid Declaration
 \*---------------------------------------------------------------------------*/
@@ -367,7 +369,7 @@ public:
             //  dict (default x); FatalIOError otherwise
             static direction readAxis
             (
-                const dictionary& dict,
+                const dictionaryReader& dict,
                 const word& key = "axis"
             );
 };

@@ -44,11 +44,11 @@ namespace Foam
 Foam::viscousDiffusion::viscousDiffusion
 (
     const uniformGrid& grid,
-    const dictionary& dict
+    const dictionaryReader& dict
 )
 :
     grid_(grid),
-    scheme_(schemeNames.getOrDefault("viscousScheme", dict, scheme::AUTO)),
+    scheme_(dict.getOrDefault("viscousScheme", schemeNames, scheme::AUTO)),
     nImplicit_(0),
     nExplicit_(0)
 {
@@ -69,12 +69,6 @@ Foam::viscousDiffusion::viscousDiffusion
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-Foam::wordList Foam::viscousDiffusion::keywords()
-{
-    return wordList({"viscousScheme"});
-}
-
 
 Foam::label Foam::viscousDiffusion::explicitSubSteps
 (

@@ -51,6 +51,7 @@ SourceFiles
 
 #include "faceVelocity.H"
 #include "Enum.H"
+#include "dictionaryReader.H"
 #include "solverPerformance.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -109,13 +110,10 @@ public:
     // Constructors
 
         //- From constant/picinProperties and system/fvSolution
-        viscousDiffusion(const uniformGrid& grid, const dictionary& dict);
+        viscousDiffusion(const uniformGrid& grid, const dictionaryReader& dict);
 
 
     // Member Functions
-
-        //- The entries of constant/picinProperties read here
-        static wordList keywords();
 
         //- Apply the viscous term over dt
         void apply(faceVelocity& U, const scalar nu, const scalar dt);

@@ -10,6 +10,7 @@ License
 #include "caissonFriction.H"
 #include "picinSolver.H"
 #include "dictionaryCheck.H"
+#include "dictionaryReader.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -79,15 +80,6 @@ Foam::functionObjects::caissonFriction::~caissonFriction()
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::wordList Foam::functionObjects::caissonFriction::keywords()
-{
-    return wordList
-    ({
-        "body", "mu", "thresholdVelocity", "direction", "weight"
-    });
-}
-
-
 Foam::scalar Foam::functionObjects::caissonFriction::friction
 (
     const scalar v,
@@ -112,12 +104,13 @@ Foam::scalar Foam::functionObjects::caissonFriction::friction
 }
 
 
-bool Foam::functionObjects::caissonFriction::read(const dictionary& dict)
+bool Foam::functionObjects::caissonFriction::read(const dictionary& foDict)
 {
-    fvMeshFunctionObject::read(dict);
-    writeFile::read(dict);
+    fvMeshFunctionObject::read(foDict);
+    writeFile::read(foDict);
 
-    dictionaryCheck::warnWriteFileObject(dict, keywords());
+    // Every entry read is recorded: the ones none read are warned about
+    const dictionaryReader dict(foDict);
 
     readActiveWindow
     (
@@ -182,6 +175,8 @@ bool Foam::functionObjects::caissonFriction::read(const dictionary& dict)
             << "weight " << weight_ << " must not be negative"
             << exit(FatalIOError);
     }
+    dict.warn(dictionaryCheck::writeFileObjectKeywords());
+
     return true;
 }
 

@@ -165,8 +165,6 @@ public:
 
     // Member Functions
 
-        //- The entries of the dictionary (besides a function object's)
-        static wordList keywords();
 
         //- The friction law of eqs. 10-11: the signed friction along the
         //  direction for velocity v, applied force Fa along it, dynamic

@@ -10,6 +10,7 @@ License
 #include "liquidBalance.H"
 #include "picinSolver.H"
 #include "dictionaryCheck.H"
+#include "dictionaryReader.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -93,7 +94,7 @@ bool Foam::functionObjects::liquidBalance::read(const dictionary& dict)
     fvMeshFunctionObject::read(dict);
     writeFile::read(dict);
 
-    dictionaryCheck::warnWriteFileObject(dict, wordList());
+    dictionaryReader(dict).warn(dictionaryCheck::writeFileObjectKeywords());
 
     return true;
 }

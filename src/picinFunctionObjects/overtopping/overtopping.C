@@ -10,6 +10,7 @@ License
 #include "overtopping.H"
 #include "picinSolver.H"
 #include "dictionaryCheck.H"
+#include "dictionaryReader.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -26,33 +27,18 @@ namespace functionObjects
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::wordList Foam::functionObjects::overtopping::keywords()
-{
-    return wordList({"sections"});
-}
-
-
-Foam::wordList Foam::functionObjects::overtopping::sectionKeywords()
-{
-    return wordList({"axis", "position", "above", "below"});
-}
-
-
 Foam::functionObjects::overtopping::section
 Foam::functionObjects::overtopping::readSection
 (
-    const dictionary& dict
+    const dictionaryReader& dict
 ) const
 {
-    dictionaryCheck check(dict, sectionKeywords());
-    check.warn();
-
     const uniformGrid& grid = picin_.grid();
     const point lo(grid.origin());
     const point hi(lo + cmptMultiply(vector(grid.globalN()), grid.spacing()));
 
     section s;
-    s.name = dict.dictName();
+    s.name = dict.dict().dictName();
     s.axis = uniformGrid::readAxis(dict, "axis");
     const char* axisName = vector::componentNames[s.axis];
     if (!grid.solved(s.axis) || s.axis == up_)
@@ -216,12 +202,13 @@ Foam::functionObjects::overtopping::overtopping
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-bool Foam::functionObjects::overtopping::read(const dictionary& dict)
+bool Foam::functionObjects::overtopping::read(const dictionary& foDict)
 {
-    fvMeshFunctionObject::read(dict);
-    writeFile::read(dict);
+    fvMeshFunctionObject::read(foDict);
+    writeFile::read(foDict);
 
-    dictionaryCheck::warnWriteFileObject(dict, keywords());
+    // Every entry read is recorded: the ones none read are warned about
+    const dictionaryReader dict(foDict);
 
     // Counted inside every step: no window, no execute interval
     readActiveWindow
@@ -241,9 +228,9 @@ bool Foam::functionObjects::overtopping::read(const dictionary& dict)
     }
     up_ = findMax(cmptMag(g));
 
-    const dictionary& sectionsDict = dict.subDict("sections");
+    const dictionaryReader& sectionsDict = dict.subDict("sections");
     DynamicList<section> sections;
-    for (const entry& e : sectionsDict)
+    for (const entry& e : sectionsDict.dict())
     {
         if (!e.isDict())
         {
@@ -252,7 +239,7 @@ bool Foam::functionObjects::overtopping::read(const dictionary& dict)
                 << " each section is a dictionary of axis, position and"
                 << " optionally above and below" << exit(FatalIOError);
         }
-        sections.append(readSection(e.dict()));
+        sections.append(readSection(sectionsDict.subDict(e.keyword())));
     }
     if (sections.empty())
     {
@@ -279,6 +266,8 @@ bool Foam::functionObjects::overtopping::read(const dictionary& dict)
     }
     particleVolume_ =
         grid.cellVolume()/picin_.particles().particlesPerCell()/width();
+
+    dict.warn(dictionaryCheck::writeFileObjectKeywords());
 
     return true;
 }

@@ -101,6 +101,7 @@ SourceFiles
 #include "picinModel.H"
 #include "DynamicList.H"
 #include "point.H"
+#include "dictionaryReader.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -164,12 +165,8 @@ private:
 
     // Private Member Functions
 
-        //- The entries of the dictionary and of a section
-        static wordList keywords();
-        static wordList sectionKeywords();
-
         //- Read and check one section
-        section readSection(const dictionary& dict) const;
+        section readSection(const dictionaryReader& dict) const;
 
         //- The width across which volumes are per unit width
         scalar width() const;

@@ -10,6 +10,7 @@ License
 #include "pistonWaveMaker.H"
 #include "picinSolver.H"
 #include "dictionaryCheck.H"
+#include "dictionaryReader.H"
 #include "waveTheory.H"
 #include "mathematicalConstants.H"
 #include "addToRunTimeSelectionTable.H"
@@ -57,18 +58,6 @@ namespace
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-Foam::wordList Foam::functionObjects::pistonWaveMaker::keywords()
-{
-    return wordList
-    ({
-        "axis", "position", "startTime", "theory", "ramp", "depth",
-        "waveHeight", "omega", "wavePeriod", "nWaves", "rampTime",
-        // Function1: the entry, or its type and the coefficients
-        "displacement", "displacementCoeffs"
-    });
-}
-
 
 void Foam::functionObjects::pistonWaveMaker::ramp
 (
@@ -287,7 +276,10 @@ Foam::functionObjects::pistonWaveMaker::~pistonWaveMaker()
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::functionObjects::pistonWaveMaker::readAxis(const dictionary& dict)
+void Foam::functionObjects::pistonWaveMaker::readAxis
+(
+    const dictionaryReader& dict
+)
 {
     const uniformGrid& grid = picin_.grid();
     const vector& g = picin_.g();
@@ -310,7 +302,10 @@ void Foam::functionObjects::pistonWaveMaker::readAxis(const dictionary& dict)
 }
 
 
-void Foam::functionObjects::pistonWaveMaker::readWave(const dictionary& dict)
+void Foam::functionObjects::pistonWaveMaker::readWave
+(
+    const dictionaryReader& dict
+)
 {
     const vector& g = picin_.g();
 
@@ -352,7 +347,10 @@ void Foam::functionObjects::pistonWaveMaker::readWave(const dictionary& dict)
 }
 
 
-void Foam::functionObjects::pistonWaveMaker::readRamp(const dictionary& dict)
+void Foam::functionObjects::pistonWaveMaker::readRamp
+(
+    const dictionaryReader& dict
+)
 {
     if (ramp_ == PERIODS)
     {
@@ -379,7 +377,7 @@ void Foam::functionObjects::pistonWaveMaker::readRamp(const dictionary& dict)
 
 void Foam::functionObjects::pistonWaveMaker::checkStroke
 (
-    const dictionary& dict
+    const dictionaryReader& dict
 ) const
 {
     const uniformGrid& grid = picin_.grid();
@@ -430,12 +428,13 @@ void Foam::functionObjects::pistonWaveMaker::report() const
 }
 
 
-bool Foam::functionObjects::pistonWaveMaker::read(const dictionary& dict)
+bool Foam::functionObjects::pistonWaveMaker::read(const dictionary& foDict)
 {
-    fvMeshFunctionObject::read(dict);
-    writeFile::read(dict);
+    fvMeshFunctionObject::read(foDict);
+    writeFile::read(foDict);
 
-    dictionaryCheck::warnWriteFileObject(dict, keywords());
+    // Every entry read is recorded: the ones none read are warned about
+    const dictionaryReader dict(foDict);
 
     // The paddle is a solid in every step: switched off by timeEnd it would
     // leave the flume with no wall where it stood
@@ -451,12 +450,16 @@ bool Foam::functionObjects::pistonWaveMaker::read(const dictionary& dict)
     readAxis(dict);
     position_ = dict.get<scalar>("position");
     t0_ = dict.getOrDefault<scalar>("startTime", 0);
-    theory_ = theoryNames.get("theory", dict);
-    ramp_ = rampNames.getOrDefault("ramp", dict, NONE);
+    theory_ = dict.get("theory", theoryNames);
+    ramp_ = dict.getOrDefault("ramp", rampNames, NONE);
 
     if (theory_ == TIMESERIES)
     {
-        displacement_ = Function1<scalar>::New("displacement", dict);
+        displacement_ = Function1<scalar>::New
+        (
+            "displacement",
+            dict.reading({"displacement", "displacementCoeffs"})
+        );
         omega_ = dict.getOrDefault<scalar>("omega", 1);
         ramp_ = NONE;
     }
@@ -467,6 +470,8 @@ bool Foam::functionObjects::pistonWaveMaker::read(const dictionary& dict)
     readRamp(dict);
     checkStroke(dict);
     report();
+
+    dict.warn(dictionaryCheck::writeFileObjectKeywords());
 
     return true;
 }

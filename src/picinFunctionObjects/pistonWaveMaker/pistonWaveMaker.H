@@ -83,6 +83,7 @@ SourceFiles
 #include "Function1.H"
 #include "Enum.H"
 #include "plane.H"
+#include "dictionaryReader.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -158,9 +159,6 @@ private:
 
     // Private Member Functions
 
-        //- The entries of the dictionary read here
-        static wordList keywords();
-
         //- Ramp factor and its time derivative
         void ramp(const scalar t, scalar& f, scalar& df) const;
 
@@ -171,17 +169,17 @@ private:
         scalar maxSpeed() const;
 
         //- The axis: solved and horizontal
-        void readAxis(const dictionary& dict);
+        void readAxis(const dictionaryReader& dict);
 
         //- depth, waveHeight, omega or wavePeriod of a periodic theory,
         //  and the wave number, transfer function and second-order term
-        void readWave(const dictionary& dict);
+        void readWave(const dictionaryReader& dict);
 
         //- nWaves (ramp periods) or rampTime (ramp time)
-        void readRamp(const dictionary& dict);
+        void readRamp(const dictionaryReader& dict);
 
         //- Refuse a paddle whose stroke leaves the grid
-        void checkStroke(const dictionary& dict) const;
+        void checkStroke(const dictionaryReader& dict) const;
 
         //- The paddle's wave in the log
         void report() const;

@@ -10,6 +10,7 @@ License
 #include "relaxationZone.H"
 #include "picinSolver.H"
 #include "dictionaryCheck.H"
+#include "dictionaryReader.H"
 #include "mathematicalConstants.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -39,16 +40,6 @@ Foam::functionObjects::relaxationZone::weightNames
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-Foam::wordList Foam::functionObjects::relaxationZone::keywords()
-{
-    return wordList
-    ({
-        "axis", "start", "end", "weight", "exponent", "targetVelocity",
-        "PIC", "relaxationTime", "box"
-    });
-}
-
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -98,7 +89,10 @@ Foam::scalar Foam::functionObjects::relaxationZone::weight
 }
 
 
-void Foam::functionObjects::relaxationZone::readAxis(const dictionary& dict)
+void Foam::functionObjects::relaxationZone::readAxis
+(
+    const dictionaryReader& dict
+)
 {
     axis_ = uniformGrid::readAxis(dict, "axis");
     if (!picin_.grid().solved(axis_))
@@ -113,7 +107,10 @@ void Foam::functionObjects::relaxationZone::readAxis(const dictionary& dict)
 }
 
 
-void Foam::functionObjects::relaxationZone::readExtent(const dictionary& dict)
+void Foam::functionObjects::relaxationZone::readExtent
+(
+    const dictionaryReader& dict
+)
 {
     start_ = dict.get<scalar>("start");
     end_ = dict.get<scalar>("end");
@@ -160,10 +157,10 @@ void Foam::functionObjects::relaxationZone::readExtent(const dictionary& dict)
 
 void Foam::functionObjects::relaxationZone::readRelaxation
 (
-    const dictionary& dict
+    const dictionaryReader& dict
 )
 {
-    weight_ = weightNames.getOrDefault("weight", dict, EXPONENTIAL);
+    weight_ = dict.getOrDefault("weight", weightNames, EXPONENTIAL);
     exponent_ = dict.getOrDefault<scalar>("exponent", 3.5);
     if (exponent_ <= 0)
     {
@@ -202,20 +199,19 @@ void Foam::functionObjects::relaxationZone::report() const
 }
 
 
-bool Foam::functionObjects::relaxationZone::read(const dictionary& dict)
+bool Foam::functionObjects::relaxationZone::read(const dictionary& foDict)
 {
-    fvMeshFunctionObject::read(dict);
-
-    dictionaryCheck check(dict, dictionaryCheck::functionObjectKeywords());
-    check.add(keywords());
-    check.warn();
+    fvMeshFunctionObject::read(foDict);
 
     // timeStart and timeEnd gate the relaxation as for any function object
-    readActiveWindow(dict);
+    readActiveWindow(foDict);
 
+    // Every entry read is recorded: the ones none read are warned about
+    const dictionaryReader dict(foDict);
     readAxis(dict);
     readExtent(dict);
     readRelaxation(dict);
+    dict.warn(dictionaryCheck::functionObjectKeywords());
     report();
 
     return true;

@@ -67,6 +67,7 @@ SourceFiles
 #include "picinModel.H"
 #include "boundBox.H"
 #include "Enum.H"
+#include "dictionaryReader.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -118,19 +119,16 @@ private:
 
     // Private Member Functions
 
-        //- The entries of the dictionary read here
-        static wordList keywords();
-
         //- Read the axis: a solved direction of the grid
-        void readAxis(const dictionary&);
+        void readAxis(const dictionaryReader&);
 
         //- Read start, end and box: a zone of at least minZoneCells
         //  cells inside the grid
-        void readExtent(const dictionary&);
+        void readExtent(const dictionaryReader&);
 
         //- Read the weight, its exponent, the target velocity, PIC and the
         //  relaxation time
-        void readRelaxation(const dictionary&);
+        void readRelaxation(const dictionaryReader&);
 
         //- Print the zone read
         void report() const;

@@ -10,6 +10,7 @@ License
 #include "waveGauges.H"
 #include "picinSolver.H"
 #include "dictionaryCheck.H"
+#include "dictionaryReader.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -25,12 +26,6 @@ namespace functionObjects
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-Foam::wordList Foam::functionObjects::waveGauges::keywords()
-{
-    return wordList({"gauges", "particleVolume", "stillWaterLevel"});
-}
-
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -99,12 +94,13 @@ Foam::functionObjects::waveGauges::waveGauges
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-bool Foam::functionObjects::waveGauges::read(const dictionary& dict)
+bool Foam::functionObjects::waveGauges::read(const dictionary& foDict)
 {
-    fvMeshFunctionObject::read(dict);
-    writeFile::read(dict);
+    fvMeshFunctionObject::read(foDict);
+    writeFile::read(foDict);
 
-    dictionaryCheck::warnWriteFileObject(dict, keywords());
+    // Every entry read is recorded: the ones none read are warned about
+    const dictionaryReader dict(foDict);
 
     gauges_ = dict.get<pointField>("gauges");
     particleVolume_ = dict.getOrDefault<bool>("particleVolume", false);
@@ -148,6 +144,8 @@ bool Foam::functionObjects::waveGauges::read(const dictionary& dict)
     }
 
     stillWaterLevel_ = dict.getOrDefault<scalar>("stillWaterLevel", -GREAT);
+
+    dict.warn(dictionaryCheck::writeFileObjectKeywords());
 
     return true;
 }

@@ -106,9 +106,6 @@ class waveGauges
 
     // Private Member Functions
 
-        //- The entries of the dictionary read here
-        static wordList keywords();
-
         waveGauges(const waveGauges&) = delete;
         void operator=(const waveGauges&) = delete;
 

@@ -27,14 +27,11 @@ namespace particleTransfers
 Foam::particleTransfers::APIC::APIC
 (
     const uniformGrid& grid,
-    const dictionary& dict
+    const dictionaryReader& dict
 )
 :
     particleTransfer(typeName, grid, dict)
-{
-    // No coefficients
-    checkCoeffs(wordList());
-}
+{}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //

@@ -56,7 +56,7 @@ public:
 
     // Constructors
 
-        APIC(const uniformGrid& grid, const dictionary& dict);
+        APIC(const uniformGrid& grid, const dictionaryReader& dict);
 
 
     //- Destructor

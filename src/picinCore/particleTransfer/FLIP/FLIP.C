@@ -27,11 +27,11 @@ namespace particleTransfers
 Foam::particleTransfers::FLIP::FLIP
 (
     const uniformGrid& grid,
-    const dictionary& dict
+    const dictionaryReader& dict
 )
 :
     particleTransfer(typeName, grid, dict),
-    ratio_(coeffs_.getOrDefault<scalar>("ratio", 0.97))
+    ratio_(coeffs(typeName, dict).getOrDefault<scalar>("ratio", 0.97))
 {
     if (ratio_ < 0 || ratio_ > 1)
     {
@@ -39,7 +39,6 @@ Foam::particleTransfers::FLIP::FLIP
             << "FLIPCoeffs.ratio " << ratio_ << " out of range [0, 1]"
             << exit(FatalIOError);
     }
-    checkCoeffs(wordList({"ratio"}));
     Info<< "    FLIP ratio " << ratio_ << endl;
 }
 

@@ -63,7 +63,7 @@ public:
 
     // Constructors
 
-        FLIP(const uniformGrid& grid, const dictionary& dict);
+        FLIP(const uniformGrid& grid, const dictionaryReader& dict);
 
 
     //- Destructor

@@ -8,7 +8,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "particleTransfer.H"
-#include "dictionaryCheck.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -25,12 +24,14 @@ Foam::particleTransfer::particleTransfer
 (
     const word& type,
     const uniformGrid& grid,
-    const dictionary& dict
+    const dictionaryReader& dict
 )
 :
-    grid_(grid),
-    coeffs_(dict.subOrEmptyDict(type + "Coeffs"))
-{}
+    grid_(grid)
+{
+    // Recorded read: an entry in the coefficients of another type is named
+    coeffs(type, dict);
+}
 
 
 // * * * * * * * * * * * * * * * * * Selector  * * * * * * * * * * * * * * * //
@@ -38,7 +39,7 @@ Foam::particleTransfer::particleTransfer
 Foam::autoPtr<Foam::particleTransfer> Foam::particleTransfer::New
 (
     const uniformGrid& grid,
-    const dictionary& dict
+    const dictionaryReader& dict
 )
 {
     const word type(dict.getOrDefault<word>("transfer", "FLIP"));
@@ -60,28 +61,19 @@ Foam::autoPtr<Foam::particleTransfer> Foam::particleTransfer::New
 }
 
 
-// * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
+// * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
 
-Foam::wordList Foam::particleTransfer::keywords()
+const Foam::dictionaryReader& Foam::particleTransfer::coeffs
+(
+    const word& type,
+    const dictionaryReader& dict
+)
 {
-    const wordList types(dictionaryConstructorTablePtr_->sortedToc());
-    wordList keys(types.size() + 1);
-    keys[0] = "transfer";
-    forAll(types, i)
-    {
-        keys[i + 1] = types[i] + "Coeffs";
-    }
-    return keys;
+    return dict.subOrEmptyDict(type + "Coeffs");
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-void Foam::particleTransfer::checkCoeffs(const UList<word>& known) const
-{
-    dictionaryCheck(coeffs_, known).warn();
-}
-
 
 void Foam::particleTransfer::gather
 (

@@ -35,6 +35,7 @@ SourceFiles
 #include "faceVelocity.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
+#include "dictionaryReader.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -53,15 +54,15 @@ protected:
 
         const uniformGrid& grid_;
 
-        //- Coefficients dictionary (<type>Coeffs)
-        dictionary coeffs_;
-
 
     // Protected Member Functions
 
-        //- Warn about the entries of coeffs_ not in known (each type
-        //  names those it reads)
-        void checkCoeffs(const UList<word>& known) const;
+        //- The coefficients of a type (<type>Coeffs, may be absent)
+        static const dictionaryReader& coeffs
+        (
+            const word& type,
+            const dictionaryReader& dict
+        );
 
         //- Gather particle velocities (with the affine term when affine)
         void gather
@@ -87,7 +88,7 @@ public:
             dictionary,
             (
                 const uniformGrid& grid,
-                const dictionary& dict
+                const dictionaryReader& dict
             ),
             (grid, dict)
         );
@@ -99,7 +100,7 @@ public:
         (
             const word& type,
             const uniformGrid& grid,
-            const dictionary& dict
+            const dictionaryReader& dict
         );
 
 
@@ -107,15 +108,9 @@ public:
     static autoPtr<particleTransfer> New
     (
         const uniformGrid& grid,
-        const dictionary& dict
+        const dictionaryReader& dict
     );
 
-
-    // Static Functions
-
-        //- The entries of constant/picinProperties read here: transfer
-        //  and the <type>Coeffs of every transfer type
-        static wordList keywords();
 
 
     //- Destructor

@@ -205,8 +205,9 @@ void Foam::rigidBodies::read(const IOobject& io)
                 << " (...); max (...); } density 500; }"
                 << exit(FatalIOError);
         }
-        const dictionary& bd = e.dict();
+        const dictionaryReader bd(e.dict());
         bodies_.append(new rigidBody(e.keyword(), bd, grid, picin_.g()));
+        bd.warn();
         rigidBody& b = bodies_.last();
         if (state.valid()) b.readState(state());
         b.place();

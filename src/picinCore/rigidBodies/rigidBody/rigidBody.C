@@ -8,7 +8,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "rigidBody.H"
-#include "dictionaryCheck.H"
 #include "OFstream.H"
 #include "unitConversion.H"
 #include "triSurfaceShape.H"
@@ -133,7 +132,7 @@ void Foam::rigidBody::integrateShape
 
 void Foam::rigidBody::readDegreesOfFreedom
 (
-    const dictionary& dict,
+    const dictionaryReader& dict,
     const uniformGrid& grid,
     const vector& g
 )
@@ -242,7 +241,7 @@ void Foam::rigidBody::setDirections(const uniformGrid& grid, const vector& g)
 
 void Foam::rigidBody::readRotation
 (
-    const dictionary& dict,
+    const dictionaryReader& dict,
     const uniformGrid& grid
 )
 {
@@ -284,7 +283,7 @@ void Foam::rigidBody::readRotation
 
 void Foam::rigidBody::readPitch
 (
-    const dictionary& d,
+    const dictionaryReader& d,
     const word& momentKey,
     vector& moment
 )
@@ -297,7 +296,7 @@ void Foam::rigidBody::readPitch
 
 void Foam::rigidBody::readShape
 (
-    const dictionary& dict,
+    const dictionaryReader& dict,
     const uniformGrid& grid
 )
 {
@@ -314,11 +313,11 @@ void Foam::rigidBody::readShape
 
 bool Foam::rigidBody::checkTurnable
 (
-    const dictionary& dict,
+    const dictionaryReader& dict,
     const uniformGrid& grid
 ) const
 {
-    const dictionary& sd = dict.subDict("shape");
+    const dictionaryReader& sd = dict.subDict("shape");
     const bool turns =
         rotates() || dict.found("angle") || dict.found("orientation");
     if (!turns || shape_->canRotate()) return false;
@@ -336,11 +335,11 @@ bool Foam::rigidBody::checkTurnable
 
 void Foam::rigidBody::turnableShape
 (
-    const dictionary& dict,
+    const dictionaryReader& dict,
     const uniformGrid& grid
 )
 {
-    const dictionary& sd = dict.subDict("shape");
+    const dictionaryReader& sd = dict.subDict("shape");
     const point lo(sd.get<point>("min")), hi(sd.get<point>("max"));
     if (grid.nDim() == 2)
     {
@@ -391,12 +390,14 @@ void Foam::rigidBody::turnableShape
             )
         );
     }
-    dictionaryCheck check(sd, wordList({"type", "min", "max", "resolution"}));
-    check.warn();
 }
 
 
-void Foam::rigidBody::readMass(const dictionary& dict, const uniformGrid& grid)
+void Foam::rigidBody::readMass
+(
+    const dictionaryReader& dict,
+    const uniformGrid& grid
+)
 {
     // The mass properties of the shape as given (before its orientation)
     const bool is3D = grid.nDim() == 3;
@@ -494,7 +495,7 @@ void Foam::rigidBody::place()
 Foam::rigidBody::rigidBody
 (
     const word& name,
-    const dictionary& dict,
+    const dictionaryReader& dict,
     const uniformGrid& grid,
     const vector& g
 )
@@ -531,9 +532,6 @@ Foam::rigidBody::rigidBody
     holdForce_(Zero),
     kickForce_(Zero)
 {
-    dictionaryCheck check(dict, keywords());
-    check.warn();
-
     readDegreesOfFreedom(dict, grid, g);
     readRotation(dict, grid);
     readShape(dict, grid);
@@ -563,17 +561,6 @@ Foam::rigidBody::rigidBody
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-Foam::wordList Foam::rigidBody::keywords()
-{
-    return wordList
-    ({
-        "shape", "density", "mass", "centreOfMass", "momentOfInertia",
-        "velocity", "angle", "orientation", "angularVelocity",
-        "degreesOfFreedom", "force", "moment"
-    });
-}
-
 
 Foam::tensor Foam::rigidBody::rotation(const vector& n, const scalar angle)
 {

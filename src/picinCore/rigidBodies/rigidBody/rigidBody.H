@@ -210,7 +210,7 @@ private:
         //- Read the degrees of freedom, FatalIOError for unknown ones
         void readDegreesOfFreedom
         (
-            const dictionary& dict,
+            const dictionaryReader& dict,
             const uniformGrid& grid,
             const vector& g
         );
@@ -221,13 +221,17 @@ private:
         //- The entries of rotation (angle or orientation, angular
         //  velocity, moment, moment of inertia) in the form of the mesh's
         //  dimension; FatalIOError for the other dimension's
-        void readRotation(const dictionary& dict, const uniformGrid& grid);
+        void readRotation
+        (
+            const dictionaryReader& dict,
+            const uniformGrid& grid
+        );
 
         //- 2D: the pitch angle (entry angle, degrees), pitch rate
         //  (angularVelocity) and the moment of entry momentKey from d
         void readPitch
         (
-            const dictionary& d,
+            const dictionaryReader& d,
             const word& momentKey,
             vector& moment
         );
@@ -240,22 +244,26 @@ private:
         }
 
         //- The shape of dict
-        void readShape(const dictionary& dict, const uniformGrid& grid);
+        void readShape(const dictionaryReader& dict, const uniformGrid& grid);
 
         //- Does the shape have to be replaced to turn (a box)?
         //  FatalIOError for a turning shape that cannot turn
         bool checkTurnable
         (
-            const dictionary& dict,
+            const dictionaryReader& dict,
             const uniformGrid& grid
         ) const;
 
         //- The shape that turns for a box that does (2D the polygon of its
         //  corners, 3D the triSurface of its faces)
-        void turnableShape(const dictionary& dict, const uniformGrid& grid);
+        void turnableShape
+        (
+            const dictionaryReader& dict,
+            const uniformGrid& grid
+        );
 
         //- The mass (density or mass), centre of mass and inertia of dict
-        void readMass(const dictionary& dict, const uniformGrid& grid);
+        void readMass(const dictionaryReader& dict, const uniformGrid& grid);
 
 
 public:
@@ -263,11 +271,12 @@ public:
     // Constructors
 
         //- From the body's dictionary; FatalIOError naming dict for bad
-        //  entries
+        //  entries. The caller warns about the entries nothing read
+        //  (dict.warn())
         rigidBody
         (
             const word& name,
-            const dictionary& dict,
+            const dictionaryReader& dict,
             const uniformGrid& grid,
             const vector& g
         );
@@ -277,9 +286,6 @@ public:
 
 
     // Member Functions
-
-        //- The entries of a body's dictionary
-        static wordList keywords();
 
         //- The right-handed rotation by angle (radians) about the unit
         //  axis n (Rodrigues' formula)

@@ -125,8 +125,9 @@ void Foam::solidGeometry::readFixed(const word& dictName)
                 << " with its type, e.g. " << e.keyword()
                 << " { type polygon; points (...); }" << exit(FatalIOError);
         }
-        const dictionary& sd = e.dict();
+        const dictionaryReader sd(e.dict());
         fixed_.append(solidShape::New(e.keyword(), sd, grid_));
+        sd.warn();
         const solidShape& s = fixed_.last();
 
         const boundBox bb(s.bounds());

@@ -8,7 +8,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "solidShape.H"
-#include "dictionaryCheck.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -34,7 +33,7 @@ Foam::solidShape::solidShape(const word& name, const uniformGrid& grid)
 Foam::autoPtr<Foam::solidShape> Foam::solidShape::New
 (
     const word& name,
-    const dictionary& dict,
+    const dictionaryReader& dict,
     const uniformGrid& grid
 )
 {
@@ -51,14 +50,7 @@ Foam::autoPtr<Foam::solidShape> Foam::solidShape::New
             << exit(FatalIOError);
     }
 
-    autoPtr<solidShape> shape(cstrIter()(name, dict, grid));
-
-    // A misspelt optional entry would silently take its default
-    dictionaryCheck check(dict, wordList({"type"}));
-    check.add(shape->keywords());
-    check.warn();
-
-    return shape;
+    return autoPtr<solidShape>(cstrIter()(name, dict, grid));
 }
 
 

@@ -57,6 +57,7 @@ SourceFiles
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
 #include "tensor.H"
+#include "dictionaryReader.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -115,7 +116,7 @@ public:
             dictionary,
             (
                 const word& name,
-                const dictionary& dict,
+                const dictionaryReader& dict,
                 const uniformGrid& grid
             ),
             (name, dict, grid)
@@ -133,11 +134,12 @@ public:
     // Selectors
 
         //- The shape of dictionary dict (entry type); FatalIOError naming
-        //  dict for an unknown type
+        //  dict for an unknown type. The owner of dict warns about the
+        //  entries nothing read (dictionaryReader::warn)
         static autoPtr<solidShape> New
         (
             const word& name,
-            const dictionary& dict,
+            const dictionaryReader& dict,
             const uniformGrid& grid
         );
 
@@ -149,9 +151,6 @@ public:
     // Member Functions
 
         const word& name() const { return name_; }
-
-        //- The entries this type reads (besides type)
-        virtual wordList keywords() const = 0;
 
         //- Displacement from the reference placement
         const vector& offset() const { return offset_; }

@@ -82,7 +82,7 @@ public:
         box
         (
             const word& name,
-            const dictionary& dict,
+            const dictionaryReader& dict,
             const uniformGrid& grid
         );
 
@@ -93,11 +93,6 @@ public:
 
     // Member Functions
 
-        virtual wordList keywords() const
-        {
-            // resolution: read by the triSurface of a body's turning box
-            return wordList({"min", "max", "resolution"});
-        }
 };
 
 

@@ -27,7 +27,7 @@ namespace solidShapes
 Foam::solidShapes::plane::plane
 (
     const word& name,
-    const dictionary& dict,
+    const dictionaryReader& dict,
     const uniformGrid& grid
 )
 :

@@ -88,7 +88,7 @@ public:
         plane
         (
             const word& name,
-            const dictionary& dict,
+            const dictionaryReader& dict,
             const uniformGrid& grid
         );
 
@@ -108,10 +108,6 @@ public:
 
     // Member Functions
 
-        virtual wordList keywords() const
-        {
-            return wordList({"axis", "position", "side"});
-        }
 
 
     // Member Functions

@@ -27,7 +27,7 @@ namespace solidShapes
 Foam::solidShapes::polygon::polygon
 (
     const word& name,
-    const dictionary& dict,
+    const dictionaryReader& dict,
     const uniformGrid& grid
 )
 :

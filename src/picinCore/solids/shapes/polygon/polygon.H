@@ -68,7 +68,7 @@ public:
         polygon
         (
             const word& name,
-            const dictionary& dict,
+            const dictionaryReader& dict,
             const uniformGrid& grid
         );
 
@@ -79,10 +79,6 @@ public:
 
     // Member Functions
 
-        virtual wordList keywords() const
-        {
-            return wordList({"points", "axis"});
-        }
 };
 
 

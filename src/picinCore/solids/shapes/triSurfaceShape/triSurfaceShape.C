@@ -257,7 +257,7 @@ Foam::scalar Foam::solidShapes::triSurfaceShape::sampledFraction
 Foam::fileName Foam::solidShapes::triSurfaceShape::surfaceFile
 (
     const word& name,
-    const dictionary& dict,
+    const dictionaryReader& dict,
     const uniformGrid& grid
 )
 {
@@ -339,7 +339,7 @@ Foam::solidShapes::triSurfaceShape::triSurfaceShape
 (
     const word& name,
     const triSurface& surf,
-    const dictionary& dict,
+    const dictionaryReader& dict,
     const uniformGrid& grid,
     const string& description
 )
@@ -358,7 +358,7 @@ Foam::solidShapes::triSurfaceShape::triSurfaceShape
 Foam::solidShapes::triSurfaceShape::triSurfaceShape
 (
     const word& name,
-    const dictionary& dict,
+    const dictionaryReader& dict,
     const uniformGrid& grid
 )
 :
@@ -377,7 +377,7 @@ Foam::solidShapes::triSurfaceShape::triSurfaceShape
 (
     const word& name,
     const triSurface& surf,
-    const dictionary& dict,
+    const dictionaryReader& dict,
     const uniformGrid& grid
 )
 :

@@ -98,7 +98,7 @@ class triSurfaceShape
         static fileName surfaceFile
         (
             const word& name,
-            const dictionary& dict,
+            const dictionaryReader& dict,
             const uniformGrid& grid
         );
 
@@ -185,7 +185,7 @@ protected:
         (
             const word& name,
             const triSurface& surf,
-            const dictionary& dict,
+            const dictionaryReader& dict,
             const uniformGrid& grid,
             const string& description
         );
@@ -203,7 +203,7 @@ public:
         triSurfaceShape
         (
             const word& name,
-            const dictionary& dict,
+            const dictionaryReader& dict,
             const uniformGrid& grid
         );
 
@@ -212,7 +212,7 @@ public:
         (
             const word& name,
             const triSurface& surf,
-            const dictionary& dict,
+            const dictionaryReader& dict,
             const uniformGrid& grid
         );
 
@@ -223,10 +223,6 @@ public:
 
     // Member Functions
 
-        virtual wordList keywords() const
-        {
-            return wordList({"file", "resolution"});
-        }
 
         //- 2D about the extrusion axis, 3D any rotation
         virtual bool canRotate() const { return true; }

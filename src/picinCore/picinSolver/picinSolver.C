@@ -10,6 +10,7 @@ License
 #include "picinSolver.H"
 #include "zeroGradientFvPatchFields.H"
 #include "cloud.H"
+#include "liquidCheck.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -347,6 +348,19 @@ void Foam::picinSolver::initParticles()
     }
     Info<< ")" << endl;
 
+    // No liquid to start from: refused before anything is written
+    if (returnReduce(particles_.size(), sumOp<label>()) == 0)
+    {
+        const liquidCheck check(grid_);
+        check.checkLiquid(alpha0);
+        check.refuseCovered
+        (
+            alpha0,
+            mesh_.time().constantPath()/"solids",
+            solids_.fixed(),
+            "solid"
+        );
+    }
 }
 
 

@@ -363,6 +363,24 @@ def courant(args):
              100 * courantTolerance, lim, redo))
 
 
+def writeTimes(args):
+    """Every written time is a multiple of writeInterval, by name as Time
+    names it at the case's timePrecision, and the last one is endTime."""
+    names = sorted((d for d in os.listdir(args.case)
+                    if re.fullmatch(r"[0-9.eE+-]+", d) and d != "0"),
+                   key=float)
+    off = [n for n in names
+           if abs(float(n) / args.interval - round(float(n) / args.interval))
+           > 1e-9 and abs(float(n) - args.endTime) > 1e-12
+           and n not in args.extra]
+    check("writeTimes.interval", len(names) > 0 and not off,
+          "%d written times, %d off the multiples of %g: %s"
+          % (len(names), len(off), args.interval, " ".join(off[:5])))
+    last = names[-1] if names else "none"
+    check("writeTimes.endTime", last == "%g" % args.endTime,
+          "last written time %s, endTime %g" % (last, args.endTime))
+
+
 def log_volumes(case):
     text = open(os.path.join(case, "log.picinFoam")).read()
     return np.array([float(v) for v in re.findall(r"level-set volume: (\S+)%", text)])
@@ -408,6 +426,12 @@ def main():
     p = sub.add_parser("courant"); p.add_argument("case")
     p.add_argument("--maxCo", type=float, default=0.5)
     p.set_defaults(func=courant)
+    p = sub.add_parser("writeTimes"); p.add_argument("case")
+    p.add_argument("--interval", type=float, required=True)
+    p.add_argument("--endTime", type=float, required=True)
+    p.add_argument("--extra", nargs="*", default=[],
+                   help="other times expected (an earlier run's end)")
+    p.set_defaults(func=writeTimes)
     p = sub.add_parser("volume"); p.add_argument("case")
     p.add_argument("--reference", required=True)
     p.add_argument("--margin", type=float, default=1.0)

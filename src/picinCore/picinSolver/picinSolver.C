@@ -943,13 +943,12 @@ void Foam::picinSolver::adjustDeltaT(const scalar rateMax)
 
     // Time::adjustDeltaT rounds the number of steps to the next write
     // time to the nearest whole number, so the step can grow by up to
-    // half a step (tutorials/damBreak: Courant number 0.565 under
-    // maxCo 0.5 before a write), and shrinks it by a factor 5 at most
-    // (a write time missed after a step taken again shorter): take the
-    // next whole number above
+    // half a step, shrinks it by a factor 5 at most (a write time missed
+    // after a step taken again shorter) and leaves the end time out: take
+    // the next whole number of steps above to the next write or the end
     runTime.setDeltaT
     (
-        writeAlignedDeltaT(min(dt, runTime.deltaTValue())),
+        alignedDeltaT(min(dt, runTime.deltaTValue())),
         false
     );
     Info<< "deltaT = " << runTime.deltaTValue() << endl;
@@ -1039,7 +1038,7 @@ void Foam::picinSolver::shortenStep(const scalar dt)
 }
 
 
-Foam::scalar Foam::picinSolver::writeAlignedDeltaT(const scalar dt) const
+Foam::scalar Foam::picinSolver::nextWriteTime() const
 {
     const Time& runTime = mesh_.time();
     const dictionary& dict = runTime.controlDict();
@@ -1047,28 +1046,35 @@ Foam::scalar Foam::picinSolver::writeAlignedDeltaT(const scalar dt) const
     const scalar interval = dict.getOrDefault<scalar>("writeInterval", 0);
     if (control != "adjustableRunTime" || interval <= 0)
     {
-        return dt;
+        return GREAT;
     }
 
-    // The time to the next write, as Time counts the write intervals from
-    // the start of the run
-    // The next write time. A start time on the write grid (a restart from
-    // a written time) counts the intervals from time zero: the restarted
-    // run then takes the same steps to the last bit as the run it
-    // continues (from the restart time the sum came out 2.8e-18 s apart)
+    // Time counts the write intervals from the start of the run. A start
+    // time on the write grid (a restart from a written time) counts them
+    // from time zero: the restarted run then takes the same steps to the
+    // last bit as the run it continues
     const label k = writeIndex(runTime.value());
     const scalar t0 = runTime.startTime().value();
     const scalar k0 = std::round(t0/interval);
-    const scalar nextWrite =
+    return
         mag(t0 - k0*interval) < 1e-6*interval
       ? (k0 + k + 1)*interval
       : t0 + (k + 1)*interval;
-    const scalar toWrite = nextWrite - runTime.value();
-    if (toWrite <= 0)
+}
+
+
+Foam::scalar Foam::picinSolver::alignedDeltaT(const scalar dt) const
+{
+    // The next write time or the end time, whichever comes first, reached
+    // in whole steps of at most dt
+    const Time& runTime = mesh_.time();
+    const scalar target = min(nextWriteTime(), runTime.endTime().value());
+    const scalar toTarget = target - runTime.value();
+    if (toTarget <= 0)
     {
         return dt;
     }
-    return toWrite/max(scalar(1), std::ceil(toWrite/dt - 1e-9));
+    return toTarget/max(scalar(1), std::ceil(toTarget/dt - 1e-9));
 }
 
 

@@ -381,9 +381,13 @@ private:
         //  step and write flag as if it had been dt from the start
         void shortenStep(const scalar dt);
 
-        //- The time step at most dt that reaches the next write time of
-        //  an adjustableRunTime writeControl in whole steps (dt without)
-        scalar writeAlignedDeltaT(const scalar dt) const;
+        //- The next write time of an adjustableRunTime writeControl
+        //  (GREAT for other write controls)
+        scalar nextWriteTime() const;
+
+        //- The time step at most dt that reaches the next write time or
+        //  the end time, whichever comes first, in whole steps
+        scalar alignedDeltaT(const scalar dt) const;
 
         //- Write U, p and p_rgh into the start time directory where it
         //  lacks them (see the class description)

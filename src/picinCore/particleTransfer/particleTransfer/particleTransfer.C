@@ -57,6 +57,13 @@ Foam::autoPtr<Foam::particleTransfer> Foam::particleTransfer::New
             << exit(FatalIOError);
     }
 
+    // The coefficients of the other types may stay in the file, as in
+    // OpenFOAM's own model dictionaries: known, not read
+    for (const word& other : dictionaryConstructorTablePtr_->sortedToc())
+    {
+        dict.found(other + "Coeffs");
+    }
+
     return autoPtr<particleTransfer>(cstrIter()(grid, dict));
 }
 

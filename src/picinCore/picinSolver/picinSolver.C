@@ -11,6 +11,7 @@ License
 #include "zeroGradientFvPatchFields.H"
 #include "cloud.H"
 #include "dictionaryCheck.H"
+#include "uniformState.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -350,24 +351,6 @@ void Foam::picinSolver::initParticles()
 }
 
 
-Foam::IOobject Foam::picinSolver::restartStateIO
-(
-    const IOobject::readOption r
-) const
-{
-    return IOobject
-    (
-        "picinState",
-        mesh_.time().timeName(),
-        "uniform",
-        mesh_,
-        r,
-        IOobject::NO_WRITE,
-        false
-    );
-}
-
-
 void Foam::picinSolver::readRestartState()
 {
     // The solvers' initial guesses: the pressure and the density
@@ -395,30 +378,55 @@ void Foam::picinSolver::readRestartState()
     const bool pRead = readGuess(p_);
     const bool qRead = readGuess(q_);
 
-    // The step control's acceleration bound of the last step
-    IOobject io(restartStateIO(IOobject::MUST_READ));
-    const bool stateRead = io.typeHeaderOk<IOdictionary>(true);
-    if (stateRead)
+    // The step control's state of the last step
+    const uniformState state("picinState", mesh_);
+    if (state.found())
     {
-        IOdictionary state(io);
         accelRate_ = state.get<scalar>("accelRate");
         volume0_ = state.getOrDefault<scalar>("levelSetVolume0", -1);
+        lastDeltaT_ = state.getOrDefault<scalar>("lastDeltaT", lastDeltaT_);
         solids_.boundaries().readLeft(state);
     }
+    readRestartTime();
     Info<< "Restart at " << mesh_.time().timeName() << ": initial guesses "
         << (pRead ? "p" : "") << (qRead ? " qDensity" : "")
         << (pRead || qRead ? " read" : "none (p and qDensity missing)")
         << ", step control state "
-        << (stateRead ? "read" : "missing (uniform/picinState)") << endl;
+        << (state.found() ? "read" : "missing (uniform/picinState)") << endl;
+}
+
+
+void Foam::picinSolver::readRestartTime()
+{
+    // Time starts from the value of the directory's name (0.3), not from
+    // the sum of the steps that reached it (0.30000000000000004), and its
+    // deltaT to writePrecision: the steps to the next write time would
+    // come out other than those of the run continued. Its uniform/time
+    // keeps the sum to the last bit, picinState the last step
+    Time& runTime = const_cast<Time&>(mesh_.time());
+    const uniformState timeDict("time", runTime);
+    if (timeDict.found())
+    {
+        runTime.setTime
+        (
+            timeDict.getOrDefault<scalar>("value", runTime.value()),
+            runTime.timeIndex()
+        );
+    }
+    if (adjustTimeStep_)
+    {
+        runTime.setDeltaT(lastDeltaT_, false);
+    }
 }
 
 
 void Foam::picinSolver::writeRestartState() const
 {
-    IOdictionary state(restartStateIO(IOobject::NO_READ));
+    uniformState state("picinState", mesh_, false);
     state.note() = "picinFoam's state for a restart from this time";
     state.add("accelRate", accelRate_);
     state.add("levelSetVolume0", volume0_);
+    state.add("lastDeltaT", lastDeltaT_);
     solids_.boundaries().writeLeft(state);
     state.regIOobject::write();
 }
@@ -1104,20 +1112,22 @@ void Foam::picinSolver::particleToGrid()
 
 void Foam::picinSolver::reconstructSurface()
 {
-    if (surfaceUpToDate_)
-    {
-        return;
-    }
     startClock();
-    if (solidsChanged_)
+    if (!surfaceUpToDate_)
     {
-        surface_.updateReference(solids_, g_, particles_);
-        solidsChanged_ = false;
+        if (solidsChanged_)
+        {
+            surface_.updateReference(solids_, g_, particles_);
+            solidsChanged_ = false;
+        }
+        surface_.update(particles_, U_.cellFraction(), &U_);
+        surfaceUpToDate_ = true;
     }
-    surface_.update(particles_, U_.cellFraction(), &U_);
-    surfaceUpToDate_ = true;
-    // The first reconstruction of a step (from the particles at its
-    // start) gives the volume for the log
+
+    // The first surface of a step (of the particles at its start) gives
+    // the volume for the log, also when it was built at the end of the
+    // step before (by write() or a function object): a run restarted
+    // from a write time logs the same volumes as the run it continues
     if (mesh_.time().timeIndex() != volumeIndex_)
     {
         volumeNow_ = surface_.enclosedVolume();

@@ -552,12 +552,14 @@ public:
             //  and the last time written (the last good state)
             void checkStep() const;
 
-            //- <time>/uniform/picinState, read or written
-            IOobject restartStateIO(const IOobject::readOption) const;
-
             //- Restart: the solvers' initial guesses (p, qDensity) and the
             //  step control's state of the restart time
+            //  (uniform/picinState)
             void readRestartState();
+
+            //- Restart: Time's value and deltaT as the run continued had
+            //  them, to the last bit
+            void readRestartTime();
 
             //- Write time: the step control's state (uniform/picinState)
             void writeRestartState() const;

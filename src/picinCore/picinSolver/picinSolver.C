@@ -398,14 +398,20 @@ void Foam::picinSolver::readRestartState()
 
 void Foam::picinSolver::readRestartTime()
 {
-    // Time starts from the value of the directory's name (0.3), not from
-    // the sum of the steps that reached it (0.30000000000000004), and its
-    // deltaT to writePrecision: the steps to the next write time would
-    // come out other than those of the run continued. Its uniform/time
-    // keeps the sum to the last bit, picinState the last step
+    // Time starts from the value of its directory's name, not from the sum
+    // of the steps that reached it, and with its deltaT rounded to
+    // writePrecision: the steps to the next write time would come out
+    // other than those of the run continued. Its uniform/time keeps the
+    // sum to the last bit (for the time of that name only: a directory
+    // copied under another name keeps the name's value), picinState the
+    // last step
     Time& runTime = const_cast<Time&>(mesh_.time());
     const uniformState timeDict("time", runTime);
-    if (timeDict.found())
+    if
+    (
+        timeDict.found()
+     && timeDict.getOrDefault<string>("name", "") == runTime.timeName()
+    )
     {
         runTime.setTime
         (
@@ -660,8 +666,8 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     readControls();
     solids_.boundaries().setWallVelocities(Uc_);
 
-    // A restarted run continues the leapfrog: the step before the restart
-    // is the time step written with the restart time
+    // A restarted run continues the leapfrog and the step control: the
+    // step before the restart is the one of picinState (else Time's)
     if (mesh.time().timeIndex() > 0)
     {
         lastDeltaT_ = mesh.time().deltaTValue();

@@ -11,7 +11,7 @@ License
 #include "picinSolver.H"
 #include "scalarMatrices.H"
 #include "zeroGradientFvPatchFields.H"
-#include "IOdictionary.H"
+#include "uniformState.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -55,28 +55,6 @@ namespace Foam
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-Foam::autoPtr<Foam::IOdictionary> Foam::rigidBodies::readState() const
-{
-    const Time& runTime = picin_.mesh().time();
-    IOobject stateIO
-    (
-        "bodies",
-        runTime.timeName(),
-        "uniform",
-        runTime,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
-    autoPtr<IOdictionary> state;
-    if (stateIO.typeHeaderOk<IOdictionary>(true))
-    {
-        state.reset(new IOdictionary(stateIO));
-    }
-    return state;
-}
-
 
 void Foam::rigidBodies::checkOverlap
 (
@@ -193,7 +171,7 @@ void Foam::rigidBodies::read(const IOobject& io)
     solidGeometry& solids = picin_.solids();
 
     // The state of a restart
-    const autoPtr<IOdictionary> state(readState());
+    const uniformState state("bodies", picin_.mesh().time());
 
     for (const entry& e : dict)
     {
@@ -208,7 +186,7 @@ void Foam::rigidBodies::read(const IOobject& io)
         const dictionary& bd = e.dict();
         bodies_.append(new rigidBody(e.keyword(), bd, grid, picin_.g()));
         rigidBody& b = bodies_.last();
-        if (state.valid()) b.readState(state());
+        if (state.found()) b.readState(state);
         b.place();
 
         // Against the walls, the fixed solids and the bodies before it
@@ -1031,20 +1009,7 @@ void Foam::rigidBodies::project
 
 void Foam::rigidBodies::write() const
 {
-    const Time& runTime = picin_.mesh().time();
-    IOdictionary state
-    (
-        IOobject
-        (
-            "bodies",
-            runTime.timeName(),
-            "uniform",
-            runTime,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        )
-    );
+    uniformState state("bodies", picin_.mesh().time(), false);
     forAll(bodies_, bi)
     {
         bodies_[bi].writeState(state);

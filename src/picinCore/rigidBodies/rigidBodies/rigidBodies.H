@@ -129,7 +129,8 @@ Description
 
     Output: the state (displacement, velocity, angle or orientation,
     angular velocity, centre of mass, fluid force and moment)
-    with every write time in <time>/uniform/bodies, read back on restart;
+    with every write time in <time>/uniform/bodies (every digit:
+    uniformState), read back on restart;
     postProcessing/<body>/<startTime>/body.dat every step: time, centre of
     mass, angle, velocity, fluid (pressure) force, external force, angular
     velocity, fluid moment, external moment, viscous force, viscous
@@ -201,9 +202,6 @@ class rigidBodies
 
         //- Read constant/bodies, check and attach the bodies
         void read(const IOobject& io);
-
-        //- <time>/uniform/bodies of a restart (null when there is none)
-        autoPtr<IOdictionary> readState() const;
 
         //- Refuse a body that reaches beyond the mesh or overlaps a fixed
         //  solid or a body attached before it (bd: its dictionary)

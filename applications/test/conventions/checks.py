@@ -15,6 +15,7 @@ prints PASS:/FAIL: lines.
 """
 
 import argparse
+import math
 import os
 import re
 import sys
@@ -365,20 +366,26 @@ def courant(args):
 
 def writeTimes(args):
     """Every written time is a multiple of writeInterval, by name as Time
-    names it at the case's timePrecision, and the last one is endTime."""
+    names it at the case's timePrecision; the run ends at endTime exactly
+    and, as OpenFOAM's Time does, writes there when endTime is a write
+    time."""
     names = sorted((d for d in os.listdir(args.case)
                     if re.fullmatch(r"[0-9.eE+-]+", d) and d != "0"),
                    key=float)
-    off = [n for n in names
-           if abs(float(n) / args.interval - round(float(n) / args.interval))
-           > 1e-9 and abs(float(n) - args.endTime) > 1e-12
-           and n not in args.extra]
+    onGrid = lambda t: abs(t / args.interval - round(t / args.interval)) < 1e-9
+    off = [n for n in names if not onGrid(float(n)) and n not in args.extra]
     check("writeTimes.interval", len(names) > 0 and not off,
           "%d written times, %d off the multiples of %g: %s"
           % (len(names), len(off), args.interval, " ".join(off[:5])))
-    last = names[-1] if names else "none"
+    text = open(os.path.join(args.case, args.log)).read()
+    times = re.findall(r"^Time = (\S+)", text, re.M)
+    last = times[-1] if times else "none"
     check("writeTimes.endTime", last == "%g" % args.endTime,
-          "last written time %s, endTime %g" % (last, args.endTime))
+          "the run's last time %s, endTime %g" % (last, args.endTime))
+    lastWrite = args.interval * math.floor(args.endTime / args.interval + 1e-9)
+    check("writeTimes.lastWrite", bool(names) and names[-1] == "%g" % lastWrite,
+          "last written time %s, the last write time up to endTime %g"
+          % (names[-1] if names else "none", lastWrite))
 
 
 def log_volumes(case):
@@ -429,6 +436,7 @@ def main():
     p = sub.add_parser("writeTimes"); p.add_argument("case")
     p.add_argument("--interval", type=float, required=True)
     p.add_argument("--endTime", type=float, required=True)
+    p.add_argument("--log", default="log.picinFoam")
     p.add_argument("--extra", nargs="*", default=[],
                    help="other times expected (an earlier run's end)")
     p.set_defaults(func=writeTimes)

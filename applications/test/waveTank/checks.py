@@ -7,6 +7,7 @@
     checks.py absorption CASE_WITH CASE_WITHOUT --T
     checks.py flume CASE --H --T --h --x0 --gauge N --tolH --tolT
     checks.py solitary CASE --A --h
+    checks.py propagation CASE --H --T --h --x0 --absorber X
 """
 
 import argparse
@@ -205,6 +206,38 @@ def solitary(args):
              100 * args.tolHeight))
 
 
+def propagation(args):
+    """The first harmonic at the first gauge against linear wavemaker
+    theory, and its loss to the second, in the periods after each gauge's
+    front and before the absorber's reflection reaches it."""
+    t, eta, pos = wa.read_gauges(os.path.join(args.case, "postProcessing", "gauges"))
+    omega = 2 * np.pi / args.T
+    k = wa.wavenumber(omega, args.h)
+    cg = wa.group_velocity(omega, k, args.h)
+    H1 = []
+    for n in (0, 1):
+        x = pos[n][0]
+        t0 = wa._default_t0(x, args.x0, omega, k, args.h, 1)
+        t1 = t0 + args.periods * args.T
+        # The front reflected at the absorber's start, ramp included
+        tBack = (2 * args.absorber - args.x0 - x) / cg + 2 * args.T
+        if t1 > min(tBack, t[-1]):
+            check("propagation.window", False,
+                  "gauge %d: window %.2f-%.2f s beyond the record or the "
+                  "reflection's arrival %.2f s" % (n, t0, t1, tBack))
+            return
+        H1.append(wa.wave_stats(t, eta[:, n], t0, t1, T_expected=args.T)["H1_at_T"])
+    err = H1[0] / args.H - 1
+    check("propagation.height", abs(err) < args.tolH,
+          "first harmonic at x = %g m %.4f m against H = %.3f m (%.1f%%, limit %.0f%%)"
+          % (pos[0][0], H1[0], args.H, 100 * err, 100 * args.tolH))
+    loss = 1 - H1[1] / H1[0]
+    check("propagation.loss", loss < args.maxLoss,
+          "first harmonic lost from x = %g to %g m (%.1f wavelengths): %.2f%% (limit %.1f%%)"
+          % (pos[0][0], pos[1][0], (pos[1][0] - pos[0][0]) * k / (2 * np.pi),
+             100 * loss, 100 * args.maxLoss))
+
+
 def main():
     ap = argparse.ArgumentParser()
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -231,6 +264,13 @@ def main():
     p.add_argument("--tolT", type=float, default=0.01)
     p.add_argument("--maxPushed", type=float, default=10)
     p.set_defaults(func=flume)
+    p = sub.add_parser("propagation"); p.add_argument("case")
+    for a in ("--H", "--T", "--h", "--x0", "--absorber"):
+        p.add_argument(a, type=float, required=True)
+    p.add_argument("--periods", type=float, default=3)
+    p.add_argument("--tolH", type=float, default=0.04)
+    p.add_argument("--maxLoss", type=float, default=0.035)
+    p.set_defaults(func=propagation)
     p = sub.add_parser("solitary"); p.add_argument("case")
     for a in ("--A", "--h"):
         p.add_argument(a, type=float, required=True)

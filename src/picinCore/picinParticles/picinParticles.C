@@ -264,6 +264,27 @@ void Foam::picinParticles::seed
 }
 
 
+//- One step of length h from x0, where the velocity is u0: Ralston's
+//  third-order method (order 3) or the midpoint method (order 2)
+static inline Foam::point rungeKuttaStep
+(
+    const Foam::faceVelocity& U,
+    const Foam::point& x0,
+    const Foam::vector& u0,
+    const Foam::scalar h,
+    const Foam::label order
+)
+{
+    if (order >= 3)
+    {
+        const Foam::vector u1(U.interpolate(x0 + 0.5*h*u0));
+        const Foam::vector u2(U.interpolate(x0 + 0.75*h*u1));
+        return x0 + h*((2.0/9.0)*u0 + (1.0/3.0)*u1 + (4.0/9.0)*u2);
+    }
+    return x0 + h*U.interpolate(x0 + 0.5*h*u0);
+}
+
+
 void Foam::picinParticles::advect
 (
     const faceVelocity& U,
@@ -290,17 +311,7 @@ void Foam::picinParticles::advect
             // One step (the common case, kept apart from the sub-step
             // loop: the particle work of a wave flume was 34% dearer
             // through it)
-            point x1;
-            if (order >= 3)
-            {
-                const vector u1(U.interpolate(x0 + 0.5*dt*u0));
-                const vector u2(U.interpolate(x0 + 0.75*dt*u1));
-                x1 = x0 + dt*((2.0/9.0)*u0 + (1.0/3.0)*u1 + (4.0/9.0)*u2);
-            }
-            else
-            {
-                x1 = x0 + dt*U.interpolate(x0 + 0.5*dt*u0);
-            }
+            point x1(rungeKuttaStep(U, x0, u0, dt, order));
             cell_[i] = locate(x1, x0);
             x_[i] = x1;
             continue;
@@ -309,19 +320,7 @@ void Foam::picinParticles::advect
         for (label s = 0; s < nSub; ++s)
         {
             if (s) u0 = U.interpolate(x0);
-            point x1;
-            if (order >= 3)
-            {
-                // Ralston's third-order method
-                const vector u1(U.interpolate(x0 + 0.5*h*u0));
-                const vector u2(U.interpolate(x0 + 0.75*h*u1));
-                x1 = x0 + h*((2.0/9.0)*u0 + (1.0/3.0)*u1 + (4.0/9.0)*u2);
-            }
-            else
-            {
-                // Midpoint
-                x1 = x0 + h*U.interpolate(x0 + 0.5*h*u0);
-            }
+            point x1(rungeKuttaStep(U, x0, u0, h, order));
             cell_[i] = locate(x1, x0);
             x0 = x1;
         }

@@ -173,6 +173,13 @@ public:
             const word& cloudName() const { return cloudName_; }
             label particlesPerCell() const { return nPerCell_; }
 
+            //- The liquid volume a particle carries: a cell's over
+            //  particlesPerCell (a full cell holds particlesPerCell)
+            scalar particleVolume() const
+            {
+                return grid_.cellVolume()/nPerCell_;
+            }
+
             //- The seeding's positions in a cell (unit cell coordinates,
             //  one per particle), sorted along the gravity direction
             //  (lowest first)

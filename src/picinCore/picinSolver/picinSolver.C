@@ -813,9 +813,7 @@ void Foam::picinSolver::removeModel(picinModel& model)
 
 Foam::scalar Foam::picinSolver::leftVolume() const
 {
-    return
-        solids_.boundaries().nLeftTotal()
-       *grid_.cellVolume()/particles_.particlesPerCell();
+    return solids_.boundaries().nLeftTotal()*particles_.particleVolume();
 }
 
 

@@ -122,8 +122,7 @@ bool Foam::functionObjects::liquidBalance::execute()
     reduce(sumU2, sumOp<scalar>());
     reduce(sumHeight, sumOp<scalar>());
 
-    const scalar Vp =
-        picin_.grid().cellVolume()/particles.particlesPerCell()/width();
+    const scalar Vp = particles.particleVolume()/width();
     const scalar mp = picin_.rho()*Vp;
 
     volume_ = nParticles_*Vp;

@@ -264,8 +264,7 @@ bool Foam::functionObjects::overtopping::read(const dictionary& foDict)
             }
         }
     }
-    particleVolume_ =
-        grid.cellVolume()/picin_.particles().particlesPerCell()/width();
+    particleVolume_ = picin_.particles().particleVolume()/width();
 
     dict.warn(dictionaryCheck::writeFileObjectKeywords());
 

@@ -392,8 +392,7 @@ void Foam::rigidBodies::viscousForce
     const uniformGrid& grid = picin_.grid();
     const solidGeometry& solids = picin_.solids();
     // The liquid mass per unit particle weight: the particle mass
-    const scalar mp =
-        rho*grid.cellVolume()/picin_.particles().particlesPerCell();
+    const scalar mp = rho*picin_.particles().particleVolume();
 
     vector F(Zero);
     vector M(Zero);
@@ -623,9 +622,7 @@ void Foam::rigidBodies::updateSolids(picinSolver&)
 void Foam::rigidBodies::endStep(picinSolver&)
 {
     const Time& runTime = picin_.mesh().time();
-    const uniformGrid& grid = picin_.grid();
-    const scalar mp =
-        picin_.rho()*grid.cellVolume()/picin_.particles().particlesPerCell();
+    const scalar mp = picin_.rho()*picin_.particles().particleVolume();
     forAll(bodies_, bi)
     {
         rigidBody& b = bodies_[bi];

@@ -8,15 +8,8 @@ external moment (16), viscous force x y z (17-19), viscous moment (20).
 """
 import argparse, math, os, re, sys
 import numpy as np
-
-nFail = 0
-
-
-def check(name, ok, details):
-    global nFail
-    print("%s: %s %s" % ("PASS" if ok else "FAIL", name, details))
-    if not ok:
-        nFail += 1
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from testCheck import check, failed  # noqa: E402
 
 
 def body(case, name):
@@ -383,7 +376,7 @@ def main():
     {"floating": floating, "heave": heave, "pitch": pitch, "sinking": sinking, "stable": stable,
      "friction": friction, "held": held, "moment": moment, "moment3D": moment3D, "spin3D": spin3D,
      "momentum": momentum, "refused": refused}[a.cmd](a)
-    sys.exit(1 if nFail else 0)
+    sys.exit(1 if failed() else 0)
 
 
 if __name__ == "__main__":

@@ -25,8 +25,9 @@ import numpy as np
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "..", "..", "validation", "scripts"))
 from foamCase import FoamCase, read_foam_file, _strip_header  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from testCheck import check, failed  # noqa: E402
 
-nFail = 0
 
 # Displacement by the density correction per step, cells (see ids)
 densityAllowance = 0.05
@@ -36,13 +37,6 @@ courantTolerance = 1e-6
 
 # Offset of the surface rebuilt from the jittered particles, cells (see pRgh)
 surfaceHeads = 0.125
-
-
-def check(name, ok, detail):
-    global nFail
-    print("%s: %s %s" % ("PASS" if ok else "FAIL", name, detail))
-    if not ok:
-        nFail += 1
 
 
 def cloud_dir(case, tname, cloud="particles"):
@@ -450,7 +444,7 @@ def main():
         args.func(args)
     except Exception as e:  # a check that cannot run has failed
         check(args.cmd + ".error", False, "%s: %s" % (type(e).__name__, e))
-    return 1 if nFail else 0
+    return 1 if failed() else 0
 
 
 if __name__ == "__main__":

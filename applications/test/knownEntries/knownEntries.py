@@ -14,15 +14,8 @@ import os
 import re
 import subprocess
 import sys
-
-nFail = 0
-
-
-def check(name, ok, detail):
-    global nFail
-    print("%s: %s %s" % ("PASS" if ok else "FAIL", name, detail))
-    if not ok:
-        nFail += 1
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from testCheck import check, failed  # noqa: E402
 
 
 # The dictionaries of cases/tank whose entries the code reads (file, scope)
@@ -167,4 +160,4 @@ if __name__ == "__main__":
     if cmd in ("write", "misspell"):
         sys.exit({"write": write, "misspell": misspell}[cmd](*args))
     {"listed": listed, "allSet": allSet, "misspelt": misspelt}[cmd](*args)
-    sys.exit(1 if nFail else 0)
+    sys.exit(1 if failed() else 0)

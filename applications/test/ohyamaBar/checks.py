@@ -19,8 +19,9 @@ sys.path.insert(0, os.path.join(here, "..", "solids"))
 from foamCase import FoamCase  # noqa: E402
 from ohyamaBar import gauge_x, parameters  # noqa: E402
 from checks import inside, read_positions  # noqa: E402  (solids' checks)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from testCheck import check, failed  # noqa: E402
 
-nFail = 0
 G = 9.81
 RHO = 1000.0
 # Still water over cut cells: the limit of applications/test/solids for
@@ -30,13 +31,6 @@ U_LIMIT = 1e-3
 P_LIMIT = 0.01
 # Water depths of whole cells, read back from a binary volIntegrate (m)
 DEPTH_TOL = 1e-9
-
-
-def check(name, ok, detail):
-    global nFail
-    print("%s: %s %s" % ("PASS" if ok else "FAIL", name, detail))
-    if not ok:
-        nFail += 1
 
 
 def bar_polygon(p):
@@ -146,7 +140,7 @@ def main():
     s.add_argument("pic")
     a = ap.parse_args()
     {"stillWater": stillWater, "staircase": staircase}[a.cmd](a)
-    sys.exit(1 if nFail else 0)
+    sys.exit(1 if failed() else 0)
 
 
 if __name__ == "__main__":

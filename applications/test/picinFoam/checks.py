@@ -19,15 +19,8 @@ import numpy as np
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "..", "..", "validation", "scripts"))
 from foamCase import FoamCase, read_foam_file  # noqa: E402
-
-nFail = 0
-
-
-def check(name, ok, detail):
-    global nFail
-    print("%s: %s %s" % ("PASS" if ok else "FAIL", name, detail))
-    if not ok:
-        nFail += 1
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from testCheck import check, failed  # noqa: E402
 
 
 def read_positions(case, tname, cloud="particles"):
@@ -160,7 +153,7 @@ def main():
         args.func(args)
     except Exception as e:  # a check that cannot run has failed
         check(args.cmd + ".error", False, "%s: %s" % (type(e).__name__, e))
-    return 1 if nFail else 0
+    return 1 if failed() else 0
 
 
 if __name__ == "__main__":

@@ -17,15 +17,8 @@ import numpy as np
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "..", "..", "validation", "scripts"))
 from foamCase import FoamCase, read_foam_file  # noqa: E402
-
-nFail = 0
-
-
-def check(name, ok, detail):
-    global nFail
-    print("%s: %s %s" % ("PASS" if ok else "FAIL", name, detail))
-    if not ok:
-        nFail += 1
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from testCheck import check, failed  # noqa: E402
 
 
 def keys(path):
@@ -217,7 +210,7 @@ def main():
     a = ap.parse_args()
     {"fractions": fractions, "stillWater": stillWater, "standingWave": standingWave,
      "refused": refused}[a.cmd](a)
-    sys.exit(1 if nFail else 0)
+    sys.exit(1 if failed() else 0)
 
 
 if __name__ == "__main__":

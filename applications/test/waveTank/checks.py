@@ -20,15 +20,8 @@ here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "..", "..", "validation", "scripts"))
 import waveAnalysis as wa  # noqa: E402
 import solitaryWave  # noqa: E402
-
-nFail = 0
-
-
-def check(name, ok, detail):
-    global nFail
-    print("%s: %s %s" % ("PASS" if ok else "FAIL", name, detail))
-    if not ok:
-        nFail += 1
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from testCheck import check, failed  # noqa: E402
 
 
 def read_table(path):
@@ -282,7 +275,7 @@ def main():
         args.func(args)
     except Exception as e:
         check(args.cmd + ".error", False, "%s: %s" % (type(e).__name__, e))
-    return 1 if nFail else 0
+    return 1 if failed() else 0
 
 
 if __name__ == "__main__":

@@ -41,7 +41,7 @@ int main(int argc, char *argv[])
     #include "createTime.H"
     #include "createMesh.H"
 
-    picinSolver picin(mesh);
+    picinSolver picin(runTime, mesh);
 
 
     Info<< "\nStarting time loop\n" << endl;

@@ -40,7 +40,7 @@ int main(int argc, char *argv[])
     #include "createTime.H"
     #include "createMesh.H"
 
-    picinSolver picin(mesh);
+    picinSolver picin(runTime, mesh);
     const word what(args[1]);
 
     DynamicList<vector>& u = picin.particles().u();

@@ -86,23 +86,6 @@ static IOobject picinPropertiesIO(const fvMesh& mesh)
 }
 
 
-//- Time keeps its write flag and write interval index protected; a step
-//  taken again shorter must set them as Time::operator++ would have
-struct timeStateAccess
-:
-    public TimeState
-{
-    static bool TimeState::* writeTime()
-    {
-        return &timeStateAccess::writeTime_;
-    }
-    static label TimeState::* writeTimeIndex()
-    {
-        return &timeStateAccess::writeTimeIndex_;
-    }
-};
-
-
 static vector readGravity(const fvMesh& mesh)
 {
     const uniformDimensionedVectorField g
@@ -264,29 +247,6 @@ void Foam::picinSolver::updateU()
 }
 
 
-void Foam::picinSolver::readControls()
-{
-    const dictionary& dict = mesh_.time().controlDict();
-
-    adjustTimeStep_ = dict.getOrDefault<bool>("adjustTimeStep", true);
-    maxCo_ = dict.getOrDefault<scalar>("maxCo", 0.5);
-    maxDeltaT_ = dict.getOrDefault<scalar>("maxDeltaT", GREAT);
-
-    if (maxCo_ <= 0 || maxCo_ > 5)
-    {
-        FatalIOErrorInFunction(dict)
-            << "maxCo " << maxCo_ << " out of range (0, 5]"
-            << exit(FatalIOError);
-    }
-    if (maxDeltaT_ <= 0)
-    {
-        FatalIOErrorInFunction(dict)
-            << "maxDeltaT " << maxDeltaT_ << " must be positive"
-            << exit(FatalIOError);
-    }
-}
-
-
 void Foam::picinSolver::initParticles()
 {
     particles_.setAffine(transfer_->affine());
@@ -401,42 +361,12 @@ void Foam::picinSolver::readRestartState()
         lastDeltaT_ = state.getOrDefault<scalar>("lastDeltaT", lastDeltaT_);
         solids_.boundaries().readLeft(state);
     }
-    readRestartTime();
+    timeControl_.restart(lastDeltaT_);
     Info<< "Restart at " << mesh_.time().timeName() << ": initial guesses "
         << (pRead ? "p" : "") << (qRead ? " qDensity" : "")
         << (pRead || qRead ? " read" : "none (p and qDensity missing)")
         << ", step control state "
         << (state.found() ? "read" : "missing (uniform/picinState)") << endl;
-}
-
-
-void Foam::picinSolver::readRestartTime()
-{
-    // Time starts from the value of its directory's name, not from the sum
-    // of the steps that reached it, and with its deltaT rounded to
-    // writePrecision: the steps to the next write time would come out
-    // other than those of the run continued. Its uniform/time keeps the
-    // sum to the last bit (for the time of that name only: a directory
-    // copied under another name keeps the name's value), picinState the
-    // last step
-    Time& runTime = const_cast<Time&>(mesh_.time());
-    const uniformState timeDict("time", runTime);
-    if
-    (
-        timeDict.found()
-     && timeDict.getOrDefault<string>("name", "") == runTime.timeName()
-    )
-    {
-        runTime.setTime
-        (
-            timeDict.getOrDefault<scalar>("value", runTime.value()),
-            runTime.timeIndex()
-        );
-    }
-    if (adjustTimeStep_)
-    {
-        runTime.setDeltaT(lastDeltaT_, false);
-    }
 }
 
 
@@ -531,7 +461,7 @@ void Foam::picinSolver::stopClock(const phase ph)
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::picinSolver::picinSolver(fvMesh& mesh)
+Foam::picinSolver::picinSolver(Time& runTime, fvMesh& mesh)
 :
     IOdictionary(picinPropertiesIO(mesh)),
     mesh_(mesh),
@@ -543,9 +473,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     rhoAir_(0),
     ghRef_(0),
     phaseName_(properties_.getOrDefault<word>("phase", "water")),
-    adjustTimeStep_(true),
-    maxCo_(0.5),
-    maxDeltaT_(GREAT),
+    timeControl_(runTime),
     advectionOrder_(2),
     advectionCo_(properties_.getOrDefault<scalar>("advectionCo", 1)),
     nExtrapolate_(properties_.getOrDefault<label>("extrapolationLayers", -1)),
@@ -656,10 +584,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
     endRatesValid_(false),
     velocityScaleReported_(false),
     courantWarned_(false),
-    timeStart_(0),
     lastDeltaTStart_(-1),
-    writeIndexStart_(0),
-    nRedos_(0),
     accelRate_(0),
     cost_(0.0),
     nSteps_(0),
@@ -684,7 +609,6 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
 
     readTransport();
     readhRef();
-    readControls();
     solids_.boundaries().setWallVelocities(Uc_);
 
     // A restarted run continues the leapfrog and the step control: the
@@ -727,7 +651,7 @@ Foam::picinSolver::picinSolver(fvMesh& mesh)
 
     if (nExtrapolate_ < 0)
     {
-        nExtrapolate_ = label(ceil(maxCo_)) + 3;
+        nExtrapolate_ = label(ceil(timeControl_.maxCo())) + 3;
     }
 
     for (direction d = 0; d < 3; ++d)
@@ -890,17 +814,18 @@ void Foam::picinSolver::warnFixedCourant()
     const Time& runTime = mesh_.time();
     const scalar dt0 = runTime.deltaTValue();
 
-    if (!adjustTimeStep_ && CoMax_ > maxFixedCourant && !courantWarned_)
+    const scalar maxCo = timeControl_.maxCo();
+    if (!timeControl_.adjust() && CoMax_ > maxFixedCourant && !courantWarned_)
     {
         IOWarningInFunction(runTime.controlDict())
             << "adjustTimeStep no with deltaT " << dt0 << ": the particle"
             << " Courant number is " << CoMax_ << " at time "
             << runTime.timeName() << ", above " << maxFixedCourant
             << " (particles cross more than a cell per step; water is lost)"
-            << nl << "    Set adjustTimeStep yes (maxCo " << maxCo_ << ")"
+            << nl << "    Set adjustTimeStep yes (maxCo " << maxCo << ")"
             << " or a deltaT that keeps it below " << maxFixedCourant
-            << " in the fastest flow (now deltaT " << dt0*maxCo_/CoMax_
-            << " for Courant " << maxCo_ << "). Warned once." << endl;
+            << " in the fastest flow (now deltaT " << dt0*maxCo/CoMax_
+            << " for Courant " << maxCo << "). Warned once." << endl;
         courantWarned_ = true;
     }
 }
@@ -926,55 +851,22 @@ void Foam::picinSolver::reportFastestParticle() const
 
 void Foam::picinSolver::adjustDeltaT(const scalar rateMax)
 {
-    Time& runTime = const_cast<Time&>(mesh_.time());
-    const scalar dt0 = runTime.deltaTValue();
-
-    // The Courant number of a step is that of the velocities the
-    // particles reach in it. Limited on those at its start, the step
-    // grew by up to 20% while the flow accelerated (tutorials/damBreak
-    // reached 0.705 under maxCo 0.5). The step solves (r + a dt) dt =
-    // maxCo for the Courant rate r at its start and the largest rate
-    // of change a of a particle's Courant rate in the last step (|g|/h
-    // in free fall). Not |g|/h always: in water the pressure holds
-    // gravity, and that bound halved the steps of a wave flume (42
-    // steps against 21 over 1.2 s of tutorials/waveFlume/picinFoamShort).
-    // What the pressure adds is known after the projection only:
-    // gridToParticle() shortens a step that went beyond maxCo
-    const scalar a = accelRate_;
-    const scalar denom = rateMax + sqrt(sqr(rateMax) + 4*a*maxCo_);
-    const scalar dtCo = denom > VSMALL ? 2*maxCo_/denom : GREAT;
-    const scalar maxDeltaFact = dtCo/dt0;
-    const scalar deltaTFact =
-        min(min(maxDeltaFact, 1.0 + 0.1*maxDeltaFact), 1.2);
-    scalar dt = min(deltaTFact*dt0, maxDeltaT_);
+    scalar dt = timeControl_.courantDeltaT(rateMax, accelRate_);
     forAll(models_, i)
     {
         models_[i]->limitDeltaT(*this, dt);
     }
-    runTime.setDeltaT(dt);
-
-    // Time::adjustDeltaT rounds the number of steps to the next write
-    // time to the nearest whole number, so the step can grow by up to
-    // half a step, shrinks it by a factor 5 at most (a write time missed
-    // after a step taken again shorter) and leaves the end time out: take
-    // the next whole number of steps above to the next write or the end
-    runTime.setDeltaT
-    (
-        alignedDeltaT(min(dt, runTime.deltaTValue())),
-        false
-    );
-    Info<< "deltaT = " << runTime.deltaTValue() << endl;
+    timeControl_.setDeltaT(dt);
 }
 
 
 void Foam::picinSolver::setDeltaT()
 {
-    Time& runTime = const_cast<Time&>(mesh_.time());
+    const Time& runTime = mesh_.time();
 
     // The step's start, should it be taken again
-    timeStart_ = runTime.value();
+    timeControl_.startStep();
     lastDeltaTStart_ = lastDeltaT_;
-    writeIndexStart_ = runTime.*timeStateAccess::writeTimeIndex();
 
     scalar rateMax, rateMean;
     courantRates(rateMax, rateMean);
@@ -1000,93 +892,10 @@ void Foam::picinSolver::setDeltaT()
     {
         reportFastestParticle();
     }
-    if (adjustTimeStep_)
+    if (timeControl_.adjust())
     {
         adjustDeltaT(rateMax);
     }
-}
-
-
-Foam::label Foam::picinSolver::writeIndex(const scalar t) const
-{
-    // Write intervals since the start of the run; 1e-6 of an interval
-    // takes a time that round-off left just short of a write time as that
-    // write time
-    const Time& runTime = mesh_.time();
-    const scalar interval =
-        runTime.controlDict().getOrDefault<scalar>("writeInterval", 0);
-    if (interval <= 0)
-    {
-        return 0;
-    }
-    return label((t - runTime.startTime().value())/interval + 1e-6);
-}
-
-
-void Foam::picinSolver::shortenStep(const scalar dt)
-{
-    Time& runTime = const_cast<Time&>(mesh_.time());
-    runTime.setTime(timeStart_ + dt, runTime.timeIndex());
-    runTime.setDeltaT(dt, false);
-
-    // The write flag of Time::operator++ for run-time write controls
-    const dictionary& dict = runTime.controlDict();
-    const word control(dict.getOrDefault<word>("writeControl", "timeStep"));
-    const scalar interval = dict.getOrDefault<scalar>("writeInterval", 0);
-    if
-    (
-        (control == "adjustableRunTime" || control == "runTime")
-     && interval > 0
-    )
-    {
-        // A write when the step still reaches the write time (Time takes
-        // one within half a step: the next, short step reaches it)
-        const label k = writeIndex(runTime.value());
-        const bool write = k > writeIndexStart_;
-        runTime.*timeStateAccess::writeTime() = write;
-        runTime.*timeStateAccess::writeTimeIndex() =
-            write ? k : writeIndexStart_;
-    }
-}
-
-
-Foam::scalar Foam::picinSolver::nextWriteTime() const
-{
-    const Time& runTime = mesh_.time();
-    const dictionary& dict = runTime.controlDict();
-    const word control(dict.getOrDefault<word>("writeControl", "timeStep"));
-    const scalar interval = dict.getOrDefault<scalar>("writeInterval", 0);
-    if (control != "adjustableRunTime" || interval <= 0)
-    {
-        return GREAT;
-    }
-
-    // Time counts the write intervals from the start of the run. A start
-    // time on the write grid (a restart from a written time) counts them
-    // from time zero: the restarted run then takes the same steps to the
-    // last bit as the run it continues
-    const label k = writeIndex(runTime.value());
-    const scalar t0 = runTime.startTime().value();
-    const scalar k0 = std::round(t0/interval);
-    return
-        mag(t0 - k0*interval) < 1e-6*interval
-      ? (k0 + k + 1)*interval
-      : t0 + (k + 1)*interval;
-}
-
-
-Foam::scalar Foam::picinSolver::alignedDeltaT(const scalar dt) const
-{
-    // The next write time or the end time, whichever comes first, reached
-    // in whole steps of at most dt
-    const Time& runTime = mesh_.time();
-    const scalar target = min(nextWriteTime(), runTime.endTime().value());
-    const scalar toTarget = target - runTime.value();
-    if (toTarget <= 0)
-    {
-        return dt;
-    }
-    return toTarget/max(scalar(1), std::ceil(toTarget/dt - 1e-9));
 }
 
 
@@ -1234,7 +1043,7 @@ void Foam::picinSolver::gridToParticle()
 {
     startClock();
     // The particles' velocities at the start of the step, for a redo
-    if (adjustTimeStep_)
+    if (timeControl_.adjust())
     {
         // (APIC's affine matrices are not kept: the transfer makes them
         // anew from the grid, whatever they were)
@@ -1254,23 +1063,22 @@ void Foam::picinSolver::gridToParticle()
     // Courant number 0.5 (0.705 before), 174 of 1668 steps taken again,
     // 37.6 s against 32.4 s. (The density correction that follows carries
     // no particle beyond maxCo: correctParticleDensity())
-    for (label redo = 0; adjustTimeStep_ && redo < maxStepRedos; ++redo)
+    for (label redo = 0; timeControl_.adjust() && redo < maxStepRedos; ++redo)
     {
         scalar rateMax, rateMean;
         particles_.courantRates(rateMax, rateMean);
         const scalar dt = mesh_.time().deltaTValue();
         const scalar Co = rateMax*dt;
-        if (Co <= maxCo_ || uStart_.size() != particles_.size())
+        if (Co <= timeControl_.maxCo() || uStart_.size() != particles_.size())
         {
             break;
         }
-        const scalar dtNew = redoTarget*dt*maxCo_/Co;
-        Info<< "Particle Courant number " << Co << " over maxCo " << maxCo_
+        const scalar dtNew = redoTarget*dt*timeControl_.maxCo()/Co;
+        Info<< "Particle Courant number " << Co << " over maxCo " << timeControl_.maxCo()
             << ": step taken again with deltaT = " << dtNew << endl;
-        ++nRedos_;
 
         particles_.u() = uStart_;
-        shortenStep(dtNew);
+        timeControl_.shortenStep(dtNew);
         lastDeltaT_ = lastDeltaTStart_;
         stopClock(TRANSFER);
 
@@ -1287,7 +1095,7 @@ void Foam::picinSolver::gridToParticle()
     // The largest rate of change of a particle's Courant rate, for the
     // next step's length
     accelRate_ = 0;
-    if (adjustTimeStep_ && uStart_.size() == particles_.size())
+    if (timeControl_.adjust() && uStart_.size() == particles_.size())
     {
         const vector& rh = grid_.rSpacing();
         const DynamicList<vector>& u = particles_.u();
@@ -1359,8 +1167,8 @@ void Foam::picinSolver::correctParticleDensity()
     // without the limit)
     const vector uMax
     (
-        adjustTimeStep_
-      ? vector(maxCo_*grid_.spacing()/mesh_.time().deltaTValue())
+        timeControl_.adjust()
+      ? vector(timeControl_.maxCo()*grid_.spacing()/mesh_.time().deltaTValue())
       : vector::uniform(VGREAT)
     );
     particles_.displace
@@ -1671,7 +1479,7 @@ void Foam::picinSolver::writeCost(Ostream& os) const
 
     os  << "picinFoam cost over " << nSteps_ << " steps ("
         << particleSteps_/nSteps_ << " particles per step on average; "
-        << nRedos_ << " taken again shorter for maxCo):" << nl
+        << timeControl_.nShortened() << " taken again shorter for maxCo):" << nl
         << "    deltaT from " << minDeltaT_ << " s (step to t = "
         << minDeltaTTime_ << " s) to " << largestDeltaT_ << " s" << nl;
     forAll(cost_, i)

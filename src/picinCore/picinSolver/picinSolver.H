@@ -131,6 +131,7 @@ SourceFiles
 #include "pressureProjection.H"
 #include "viscousDiffusion.H"
 #include "particleTransfer.H"
+#include "timeStepControl.H"
 #include "picinModel.H"
 #include "rigidBodies.H"
 #include "volFields.H"
@@ -191,10 +192,8 @@ private:
         //- Phase name (alpha.<phase>)
         word phaseName_;
 
-        //- Courant number limits (system/controlDict)
-        bool adjustTimeStep_;
-        scalar maxCo_;
-        scalar maxDeltaT_;
+        //- The time step from the particles' Courant number
+        timeStepControl timeControl_;
 
         //- Runge-Kutta order of the advection (2 or 3)
         label advectionOrder_;
@@ -323,15 +322,9 @@ private:
         bool courantWarned_;
 
         //- At the start of the step, for a step taken again shorter: the
-        //  particles' velocities, the time, the last
-        //  time step and Time's write interval index
+        //  particles' velocities and the last time step
         DynamicList<vector> uStart_;
-        scalar timeStart_;
         scalar lastDeltaTStart_;
-        label writeIndexStart_;
-
-        //- Steps taken again shorter (Courant number over maxCo)
-        label nRedos_;
 
         //- Largest rate of change of a particle's Courant rate over the
         //  last step (1/s^2)
@@ -374,27 +367,9 @@ private:
         //- Particles take the grid velocity; the models correct them
         void transferToParticles();
 
-        //- Write intervals of a run-time write control completed at t
-        label writeIndex(const scalar t) const;
-
-        //- The step being taken becomes dt long (a redo): Time's value,
-        //  step and write flag as if it had been dt from the start
-        void shortenStep(const scalar dt);
-
-        //- The next write time of an adjustableRunTime writeControl
-        //  (GREAT for other write controls)
-        scalar nextWriteTime() const;
-
-        //- The time step at most dt that reaches the next write time or
-        //  the end time, whichever comes first, in whole steps
-        scalar alignedDeltaT(const scalar dt) const;
-
         //- Write U, p and p_rgh into the start time directory where it
         //  lacks them (see the class description)
         void writeStartFields();
-
-        //- Read controlDict entries
-        void readControls();
 
         //- Seed from alpha or read the cloud of the start time
         void initParticles();
@@ -440,8 +415,9 @@ public:
 
     // Constructors
 
-        //- Construct for mesh, reading constant/picinProperties
-        explicit picinSolver(fvMesh& mesh);
+        //- Construct for the run's time and mesh, reading
+        //  constant/picinProperties
+        picinSolver(Time& runTime, fvMesh& mesh);
 
 
     //- Destructor: detaches the models
@@ -561,10 +537,6 @@ public:
             //  step control's state of the restart time
             //  (uniform/picinState)
             void readRestartState();
-
-            //- Restart: Time's value and deltaT as the run continued had
-            //  them, to the last bit
-            void readRestartTime();
 
             //- Write time: the step control's state (uniform/picinState)
             void writeRestartState() const;

@@ -403,7 +403,7 @@ void Foam::picinSolver::writeStartFields()
     // working state it touches is either rebuilt by the first step
     // (face velocities, surface) or put back (p: the first step's initial
     // guess, costs)
-    const FixedList<double, NPHASES> cost0(cost_);
+    const stepCost cost0(cost_);
     particleToGrid();
     reconstructSurface();
 
@@ -446,16 +446,6 @@ void Foam::picinSolver::writeStartFields()
     p_ = dimensionedScalar(dimPressure, Zero);
     surfaceUpToDate_ = false;
     cost_ = cost0;
-}
-
-
-void Foam::picinSolver::stopClock(const phase ph)
-{
-    cost_[ph] +=
-        std::chrono::duration<double>
-        (
-            std::chrono::steady_clock::now() - tick_
-        ).count();
 }
 
 
@@ -586,12 +576,7 @@ Foam::picinSolver::picinSolver(Time& runTime, fvMesh& mesh)
     courantWarned_(false),
     lastDeltaTStart_(-1),
     accelRate_(0),
-    cost_(0.0),
-    nSteps_(0),
-    particleSteps_(0),
-    minDeltaT_(GREAT),
-    minDeltaTTime_(0),
-    largestDeltaT_(0),
+    cost_(),
     runStart_(std::chrono::steady_clock::now()),
     runStartTime_(mesh.time().value()),
     progressTick_(runStart_)
@@ -921,7 +906,7 @@ void Foam::picinSolver::particleToGrid()
     // The liquid cells of the particles now, for the faces near the surface
     // (the surface does not depend on the face velocities)
     reconstructSurface();
-    startClock();
+    cost_.start();
     transfer_->particleToGrid(particles_, U_);
     if (bodies_.valid()) bodies_->keepParticleWeights(U_);
     U_.extrapolate(nExtrapolate_);
@@ -930,13 +915,13 @@ void Foam::picinSolver::particleToGrid()
     {
         uOld_[d] = U_.u(d);
     }
-    stopClock(TRANSFER);
+    cost_.stop(stepCost::TRANSFER);
 }
 
 
 void Foam::picinSolver::reconstructSurface()
 {
-    startClock();
+    cost_.start();
     if (!surfaceUpToDate_)
     {
         if (solidsChanged_)
@@ -959,7 +944,7 @@ void Foam::picinSolver::reconstructSurface()
         leftVolumeNow_ = leftVolume();
         volumeIndex_ = mesh_.time().timeIndex();
     }
-    stopClock(SURFACE);
+    cost_.stop(stepCost::SURFACE);
 }
 
 
@@ -972,7 +957,7 @@ const Foam::freeSurface& Foam::picinSolver::currentSurface()
 
 void Foam::picinSolver::applyForces()
 {
-    startClock();
+    cost_.start();
     // The particle velocities live half a step behind the positions
     // (symplectic Euler is leapfrog): with a changing time step the
     // velocity must be kicked over the mean of the steps either side, or
@@ -984,17 +969,17 @@ void Foam::picinSolver::applyForces()
         (centredKick_ && lastDeltaT_ > 0) ? 0.5*(lastDeltaT_ + dt) : dt;
     lastDeltaT_ = dt;
     U_.addAcceleration(g_, kickDeltaT_);
-    stopClock(OTHER);
+    cost_.stop(stepCost::OTHER);
 
-    startClock();
+    cost_.start();
     viscous_.apply(U_, nu_, kickDeltaT_);
-    stopClock(VISCOSITY);
+    cost_.stop(stepCost::VISCOSITY);
 }
 
 
 void Foam::picinSolver::project()
 {
-    startClock();
+    cost_.start();
     if (bodies_.valid())
     {
         bodies_->project(projection_, U_, surface_, p_, rho_, kickDeltaT_);
@@ -1005,7 +990,7 @@ void Foam::picinSolver::project()
     }
     U_.extrapolate(nExtrapolate_);
     U_.constrain(surface_.liquid());
-    stopClock(PRESSURE);
+    cost_.stop(stepCost::PRESSURE);
 }
 
 
@@ -1041,7 +1026,7 @@ void Foam::picinSolver::transferToParticles()
 
 void Foam::picinSolver::gridToParticle()
 {
-    startClock();
+    cost_.start();
     // The particles' velocities at the start of the step, for a redo
     if (timeControl_.adjust())
     {
@@ -1080,7 +1065,7 @@ void Foam::picinSolver::gridToParticle()
         particles_.u() = uStart_;
         timeControl_.shortenStep(dtNew);
         lastDeltaT_ = lastDeltaTStart_;
-        stopClock(TRANSFER);
+        cost_.stop(stepCost::TRANSFER);
 
         updateSolids();
         particleToGrid();
@@ -1088,7 +1073,7 @@ void Foam::picinSolver::gridToParticle()
         applyForces();
         project();
 
-        startClock();
+        cost_.start();
         transferToParticles();
     }
 
@@ -1107,13 +1092,13 @@ void Foam::picinSolver::gridToParticle()
         accelRate_ /= mesh_.time().deltaTValue();
         reduce(accelRate_, maxOp<scalar>());
     }
-    stopClock(TRANSFER);
+    cost_.stop(stepCost::TRANSFER);
 }
 
 
 void Foam::picinSolver::advectParticles()
 {
-    startClock();
+    cost_.start();
     particles_.advect
     (
         U_,
@@ -1122,7 +1107,7 @@ void Foam::picinSolver::advectParticles()
         advectionCo_
     );
     surfaceUpToDate_ = false;
-    stopClock(ADVECTION);
+    cost_.stop(stepCost::ADVECTION);
 }
 
 
@@ -1134,7 +1119,7 @@ void Foam::picinSolver::correctParticleDensity()
     }
     reconstructSurface();
 
-    startClock();
+    cost_.start();
     // The face arrays carry the displacement; the projected velocity is
     // swapped aside (uOld_ is not needed after gridToParticle) and back for
     // the models and the reseeding that follow (reseeded particles took
@@ -1184,13 +1169,13 @@ void Foam::picinSolver::correctParticleDensity()
         validSave_[d].swap(U_.valid(d));
     }
     surfaceUpToDate_ = false;
-    stopClock(DENSITY);
+    cost_.stop(stepCost::DENSITY);
 }
 
 
 void Foam::picinSolver::reseedParticles()
 {
-    startClock();
+    cost_.start();
     // Particles out of the solids, models that act on the advected
     // particles (relaxation zones) next, then the particle count per cell
     solids_.keepOut(particles_);
@@ -1205,16 +1190,13 @@ void Foam::picinSolver::reseedParticles()
     particles_.reseed(surface_.interior(), U_);
     surfaceUpToDate_ = false;
     checkStep();
-    ++nSteps_;
-    const scalar dt = mesh_.time().deltaTValue();
-    if (dt < minDeltaT_)
-    {
-        minDeltaT_ = dt;
-        minDeltaTTime_ = mesh_.time().value();
-    }
-    largestDeltaT_ = max(largestDeltaT_, dt);
-    particleSteps_ += particles_.size();
-    stopClock(OTHER);
+    cost_.endStep
+    (
+        particles_.size(),
+        mesh_.time().deltaTValue(),
+        mesh_.time().value()
+    );
+    cost_.stop(stepCost::OTHER);
 }
 
 
@@ -1466,32 +1448,9 @@ void Foam::picinSolver::writeFluidFraction() const
 
 void Foam::picinSolver::writeCost(Ostream& os) const
 {
-    if (!nSteps_) return;
+    if (!cost_.nSteps()) return;
 
-    static const char* names[NPHASES] =
-        {
-            "transfer", "surface", "pressure", "advection",
-            "density correction", "viscosity", "other"
-        };
-
-    double total = 0;
-    forAll(cost_, i) total += cost_[i];
-
-    os  << "picinFoam cost over " << nSteps_ << " steps ("
-        << particleSteps_/nSteps_ << " particles per step on average; "
-        << timeControl_.nShortened() << " taken again shorter for maxCo):" << nl
-        << "    deltaT from " << minDeltaT_ << " s (step to t = "
-        << minDeltaTTime_ << " s) to " << largestDeltaT_ << " s" << nl;
-    forAll(cost_, i)
-    {
-        os  << "    " << names[i] << ": " << 1e3*cost_[i]/nSteps_
-            << " ms/step (" << 100*cost_[i]/max(total, 1e-30) << "%)" << nl;
-    }
-    const double particleWork =
-        cost_[TRANSFER] + cost_[SURFACE] + cost_[ADVECTION];
-    os  << "    particle work (transfer + surface + advection): "
-        << 1e9*particleWork/max(particleSteps_, 1.0)
-        << " ns per particle-step" << nl;
+    cost_.write(os, timeControl_.nShortened());
     if (nu_ > 0)
     {
         os  << "    viscous term: " << viscous_.nExplicit()

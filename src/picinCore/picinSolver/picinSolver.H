@@ -132,6 +132,7 @@ SourceFiles
 #include "viscousDiffusion.H"
 #include "particleTransfer.H"
 #include "timeStepControl.H"
+#include "stepCost.H"
 #include "picinModel.H"
 #include "rigidBodies.H"
 #include "volFields.H"
@@ -152,16 +153,6 @@ class picinSolver
 :
     public IOdictionary
 {
-public:
-
-    //- Phases of a step whose cost is reported
-    enum phase
-    {
-        TRANSFER, SURFACE, PRESSURE, ADVECTION, DENSITY, VISCOSITY, OTHER,
-        NPHASES
-    };
-
-
 private:
 
     // Private Data
@@ -330,17 +321,8 @@ private:
         //  last step (1/s^2)
         scalar accelRate_;
 
-        //- Cost per phase (s) and steps
-        FixedList<double, NPHASES> cost_;
-        label nSteps_;
-        double particleSteps_;
-
-        //- Smallest and largest time step taken, and when (end of the
-        //  step): a violent case shows how far its steps fell
-        scalar minDeltaT_;
-        scalar minDeltaTTime_;
-        scalar largestDeltaT_;
-        std::chrono::steady_clock::time_point tick_;
+        //- The cost of the steps by phase
+        stepCost cost_;
 
         //- Wall clock and simulated time at the start of the run, and the
         //  wall clock of the last progress line
@@ -383,10 +365,6 @@ private:
 
         //- Free fall across the domain (0 without gravity)
         scalar freeFallSpeed() const;
-
-        //- Timing
-        void startClock() { tick_ = std::chrono::steady_clock::now(); }
-        void stopClock(const phase ph);
 
 
 public:

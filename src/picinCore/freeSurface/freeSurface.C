@@ -293,8 +293,8 @@ void Foam::freeSurface::buildProfiles
     // The profiles: the seeding's lattice of particles in the fluid
     // (lattice: positions in the unit cell, one per particle), deposited.
     // Its deposit is what the seeded particles give, also when jittered
-    // (the jitter keeps each particle on its side of the kernel's cell
-    // centre lines, where the deposit is linear in the position); the
+    // (the jitter moves the particles in groups that keep the lattice's
+    // deposit, latticeJitter, and leaves the cut cells on it); the
     // fine lattice of the reference is a continuum the particles only
     // approach as they mix: at a tilted box through the water line it
     // put the surface of a cut cell a quarter of a cell too deep

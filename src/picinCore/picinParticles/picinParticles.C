@@ -9,6 +9,7 @@ License
 
 #include "picinParticles.H"
 #include "faceVelocity.H"
+#include "latticeJitter.H"
 #include <algorithm>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -188,7 +189,8 @@ void Foam::picinParticles::seed
 (
     const volScalarField& alpha,
     const volVectorField& U,
-    const vector& g
+    const vector& g,
+    const scalarField& cellFraction
 )
 {
     const List<point> sub(subCellPositions(g));
@@ -240,19 +242,41 @@ void Foam::picinParticles::seed
             << "]): clipped to [0, 1] for seeding" << endl;
     }
 
+    // Particles per cell, and the cells seeded with the whole lattice
+    labelList nSeed(a.size());
+    List<bool> full(grid_.nIndex(), false);
     forAll(a, celli)
     {
-        const label np = min(nSub, label(a[celli]*nPerCell_ + 0.5));
+        nSeed[celli] = min(nSub, label(a[celli]*nPerCell_ + 0.5));
+        const label c = grid_.cellIndex(celli);
+        full[c] = nSeed[celli] == nSub && cellFraction[c] >= 1;
+    }
+
+    // A lattice with all its points seeded is jittered in groups that keep
+    // its deposit (latticeJitter); with fewer particles than lattice points
+    // the particles are jittered one by one (such a filling is not uniform
+    // anyway)
+    const bool groups = nSub == nPerCell_;
+    const latticeJitter groupJitter
+    (
+        grid_,
+        subCellsPerDirection(),
+        groups ? jitter_ : 0,
+        full,
+        rnd_
+    );
+
+    forAll(a, celli)
+    {
+        const label np = nSeed[celli];
         if (np <= 0) continue;
 
-        const point lo
-        (
-            grid_.cellCentre(grid_.cellIJK(celli)) - 0.5*h
-        );
+        const labelVector ijk(grid_.cellIJK(celli));
+        const point lo(grid_.cellCentre(ijk) - 0.5*h);
         for (label i = 0; i < np; ++i)
         {
-            point p(sub[i]);
-            for (direction d = 0; d < 3; ++d)
+            point p(groupJitter.position(ijk, sub[i]));
+            for (direction d = 0; d < 3 && !groups; ++d)
             {
                 if (!grid_.solved(d)) continue;
                 p[d] += jitter_*(rnd_.sample01<scalar>() - 0.5)/m;

@@ -33,7 +33,9 @@ Description
         particlesPerCell    4;          // default 4 in 2D, 8 in 3D (and
                                         // at least 8 in 3D)
         jitter              0.5;        // random offset, fraction of the
-                                        // sub-cell size (0: regular)
+                                        // sub-cell size (0: regular),
+                                        // by groups that keep the
+                                        // lattice's deposit
         seed                1234;       // random seed of the jitter
         reseed              false;      // add/remove particles at all?
                                         // (either changes the volume)
@@ -214,12 +216,16 @@ public:
             //  round(alpha N) particles per cell, the lowest sub-cells
             //  first along g; velocity from U. alpha outside [0, 1] by
             //  more than alphaRoundOff is clipped with a warning, by more
-            //  than alphaTolerance refused (FatalError)
+            //  than alphaTolerance refused (FatalError). The jitter keeps
+            //  the lattice's deposit (latticeJitter) where the whole
+            //  lattice is seeded in whole cells (cellFraction 1, per
+            //  structured cell: the solids' fluid fractions)
             void seed
             (
                 const volScalarField& alpha,
                 const volVectorField& U,
-                const vector& g
+                const vector& g,
+                const scalarField& cellFraction
             );
 
 

@@ -332,7 +332,7 @@ void Foam::picinSolver::initParticles()
         dimensionedVector(dimVelocity, Zero)
     );
 
-    particles_.seed(alpha0, U0, g_);
+    particles_.seed(alpha0, U0, g_, solids_.cellFraction());
     seeded_ = true;
     const label nInSolids = solids_.removeInside(particles_);
     const label nThinned = solids_.thinCutCells(particles_);

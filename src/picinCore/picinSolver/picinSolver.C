@@ -309,8 +309,18 @@ void Foam::picinSolver::initParticles()
     }
     Info<< ")" << endl;
 
-    // No liquid to start from: refused before anything is written
-    if (returnReduce(particles_.size(), sumOp<label>()) == 0)
+    // No liquid to start from: refused before anything is written, but
+    // for bodies in air (a body sliding on a dry bed, external forces)
+    if (returnReduce(particles_.size(), sumOp<label>()) > 0)
+    {
+        return;
+    }
+    if (isFile(mesh_.time().constantPath()/"bodies"))
+    {
+        Info<< "No liquid: the bodies of constant/bodies move in air"
+            << endl;
+    }
+    else
     {
         const liquidCheck check(grid_);
         check.checkLiquid(alpha0);

@@ -250,11 +250,45 @@ void Foam::rigidBodies::forEachBodyFace
 }
 
 
+void Foam::rigidBodies::bodyCellFractions
+(
+    const label bi,
+    const List<bool>& liquid,
+    Map<scalar>& phi
+) const
+{
+    phi.clear();
+    const uniformGrid& grid = picin_.grid();
+    const solidGeometry& solids = picin_.solids();
+    const solidShape& shape = bodies_[bi].shape();
+    const labelVector& n = grid.n();
+    const auto visitCell = [&](const labelVector& c, const direction d)
+    {
+        if (c[d] < 0 || c[d] >= n[d]) return;
+        const label ci = grid.index(c);
+        if (grid.cellLabel(ci) < 0 || !liquid[ci] || phi.found(ci)) return;
+        phi.insert(ci, shape.solidFraction(solids.cellBox(c)));
+    };
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (!grid.solved(d) || picin_.g()[d] == 0) continue;
+        forEachBodyFace(bi, d, [&](const labelVector& c, const label)
+        {
+            labelVector below(c);
+            below[d] -= 1;
+            visitCell(below, d);
+            visitCell(c, d);
+        });
+    }
+}
+
+
 void Foam::rigidBodies::buildJ
 (
     const label bi,
     const label slot,
     const List<bool>& liquid,
+    const Map<scalar>& phi,
     const scalar rho
 )
 {
@@ -276,7 +310,6 @@ void Foam::rigidBodies::buildJ
     const bool turn = slot >= 3;
     const direction axis = turn ? slot - 3 : slot;
     const point c0(b.centre());
-    const scalarField& fluid = solids.cellFraction();
 
     for (direction d = 0; d < 3; ++d)
     {
@@ -286,10 +319,16 @@ void Foam::rigidBodies::buildJ
         const scalar rh = grid.rSpacing()[d];
         const scalar h = grid.spacing()[d];
         const scalar area = grid.cellVolume()*rh;
-        const scalar gd = picin_.g()[d];
+        // The hydrostatic sub-cell force per unit of (closed fraction
+        // minus solid fraction) of a cell
+        const scalar dFc = area*rho*picin_.g()[d]*h;
+
+        // The cells whose solid share has entered Fc along d
+        labelHashSet charged;
 
         // The cell on one side of the face: its J and sub-cell force
-        // (times the lever for rotation)
+        // (times the lever for rotation, the same at the cell's centre
+        // and at its two faces along d)
         const auto add = [&]
         (
             const labelVector& c,
@@ -303,11 +342,15 @@ void Foam::rigidBodies::buildJ
             if (grid.cellLabel(ci) < 0 || !liquid[ci]) return;
             cells.append(ci);
             vals.append(sign*rh*closed*lever);
-            // The body surface in the cell, from its solid share over the
-            // face's closed share: hydrostatic difference to the centre
-            const scalar depth =
-                min(max((1 - fluid[ci])/closed, scalar(0)), scalar(1));
-            Fc_[j] += area*closed*rho*gd*(0.5 - depth)*h*lever;
+            if (dFc == 0) return;
+            // The pressure of the cell's centre acts on the closed part
+            // of its faces; the body's surface within the cell sees it
+            // changed by rho g.(x - x_c): by the divergence theorem over
+            // the body's part of the cell, rho g_d h area ((c_lo +
+            // c_hi)/2 - phi), c the closed fractions of its two faces
+            // along d and phi the body's solid fraction
+            Fc_[j] += 0.5*dFc*closed*lever;
+            if (charged.insert(ci)) Fc_[j] -= dFc*phi[ci]*lever;
         };
 
         forEachBodyFace(bi, d, [&](const labelVector& c, const label fi)
@@ -798,15 +841,17 @@ void Foam::rigidBodies::predict
 {
     solidGeometry& solids = picin_.solids();
     const uniformGrid& grid = picin_.grid();
+    Map<scalar> phi;
     forAll(bodies_, bi)
     {
         rigidBody& b = bodies_[bi];
         predictBody(bi, rho, dt, Vstar[bi], omegaStar[bi]);
         solids.resetVelocity(b.shape(), Vstar[bi], omegaStar[bi], b.centre());
+        bodyCellFractions(bi, liquid, phi);
         for (direction d = 0; d < 3; ++d)
         {
-            if (grid.solved(d)) buildJ(bi, d, liquid, rho);
-            if (b.rotationFree(d)) buildJ(bi, 3 + d, liquid, rho);
+            if (grid.solved(d)) buildJ(bi, d, liquid, phi, rho);
+            if (b.rotationFree(d)) buildJ(bi, 3 + d, liquid, phi, rho);
         }
     }
 }

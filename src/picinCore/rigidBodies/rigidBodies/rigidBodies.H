@@ -59,11 +59,19 @@ Description
     cell centre, half a cell from the body surface: the buoyancy of a
     floating box would jump by rho g h per cell as its bottom crosses a
     face, and the box would settle up to half a cell from its draft. Fc
-    adds, per closed face, the hydrostatic pressure difference between the
-    cell centre and the body surface in that cell (at the solid fraction
-    of the cell over the closed fraction of the face), rho g_k (1/2 -
-    phi/(1 - A_f)) h_k times the closed area: it depends on the geometry,
-    not on p, so the matrix stays symmetric positive definite.
+    adds, per liquid cell next to the body, the hydrostatic change of the
+    pressure from the cell centre x_c over the body's surface S in that
+    cell, -int_S rho g.(x - x_c) n_k dS: by the divergence theorem over the
+    body's part of the cell (its faces along k closed by c_lo and c_hi,
+    its solid fraction phi) it is rho g_k h_k ((c_lo + c_hi)/2 - phi)
+    times the face area, exact for a hydrostatic pressure whatever the
+    surface's slope in the cell. It depends on the geometry, not on p, so
+    the matrix stays symmetric positive definite. (A form per closed face,
+    rho g_k (1/2 - phi/c) h_k c, is the same for a box on grid lines but
+    counts phi once per face where the surface crosses both faces of a
+    cell: a cylinder or a turned box floated some 0.4 of a cell high at
+    any resolution.) For a rotation the same force acts with the lever of
+    the cell's faces along k.
 
     Time integration: symplectic Euler, the same as the particles: the
     velocity is kicked over the solver's centred kick step (the mean of
@@ -150,6 +158,7 @@ SourceFiles
 #include "rigidBody.H"
 #include "picinModel.H"
 #include "PtrList.H"
+#include "Map.H"
 #include "volFields.H"
 #include "scalarMatrices.H"
 
@@ -225,13 +234,25 @@ class rigidBodies
             const Visit& visit
         ) const;
 
+        //- The solid fraction of body bi alone (not of the other solids
+        //  sharing a cell) in the liquid cells next to the faces it closes
+        //  along gravity's directions, by structured cell index
+        void bodyCellFractions
+        (
+            const label bi,
+            const List<bool>& liquid,
+            Map<scalar>& phi
+        ) const;
+
         //- The J of body bi over the liquid cells, and its Fc, for slot
-        //  k: the translation along k < 3, the rotation about k - 3
+        //  k: the translation along k < 3, the rotation about k - 3 (phi:
+        //  bodyCellFractions)
         void buildJ
         (
             const label bi,
             const label slot,
             const List<bool>& liquid,
+            const Map<scalar>& phi,
             const scalar rho
         );
 

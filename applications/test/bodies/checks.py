@@ -327,6 +327,76 @@ def refused(a):
     check(a.name, *refusedLog(a.case, a.phrases))
 
 
+def polygonBelow(pts, level):
+    """Area of the polygon pts (x, y) below y = level (one half-plane clip)"""
+    out = []
+    for i in range(len(pts)):
+        a, b = pts[i - 1], pts[i]
+        if (a[1] < level) != (b[1] < level):
+            t = (level - a[1])/(b[1] - a[1])
+            out.append((a[0] + t*(b[0] - a[0]), level))
+        if b[1] < level:
+            out.append(b)
+    if len(out) < 3:
+        return 0.0
+    return 0.5*abs(sum(out[i][0]*out[i - 1][1] - out[i - 1][0]*out[i][1] for i in range(len(out))))
+
+
+def bodyPolygon(case):
+    """The points of the (single) polygon body of constant/bodies"""
+    text = open(os.path.join(case, "constant", "bodies")).read()
+    block = re.search(r"points\s*\((.*?)\)\s*;", text, re.S).group(1)
+    return [(float(x), float(y)) for x, y, z in re.findall(r"\(\s*(\S+)\s+(\S+)\s+(\S+)\s*\)", block)]
+
+
+def waterArea(case, dx, ppc):
+    """The water's area of the 2D tank: its particles after the bodies
+    removed theirs (the first step's count in the log), dx^2/ppc each"""
+    log = open(os.path.join(case, "log.picinFoam")).read()
+    return int(re.search(r"^Particles: (\d+)", log, re.M).group(1))*dx*dx/ppc
+
+
+def archimedes(a):
+    """A 2D polygon body in a tank of width a.width: free in heave, its
+    mean centre height after a.settle against Archimedes' equilibrium
+    (the level raised by its submerged area); held fixed, the mean fluid
+    force against rho g V_submerged below the still water level a.level
+    (where the far pressure puts it: the particles removed from the cut
+    cells, round(f N) of N, differ from the body's area by a particle or
+    two, 0.3% of the submerged area in this tank)"""
+    d = body(a.case, a.body)
+    t, y, Fy = d[:, 0], d[:, 2], d[:, 9]
+    pts = bodyPolygon(a.case)
+    area = polygonBelow(pts, 1e30)
+    M, V = massVolume(a.case, a.body)
+    thickness = V/area
+    Vw = waterArea(a.case, a.dx, a.ppc)
+    late = t >= a.settle
+    if a.fixed:
+        level = a.level
+        B = a.rho*9.81*polygonBelow(pts, level)*thickness
+        F = Fy[late].mean()
+        err = F/B - 1
+        check(a.name + ".force", abs(err) < a.tol,
+              "mean fluid force %.6g N over t >= %g s, rho g V_submerged %.6g N (water level %.6f m):"
+              " %+.4f%% (limit %g%%)" % (F, a.settle, B, level, 100*err, 100*a.tol))
+        return
+    sub = M/(a.rho*thickness)
+    level = (Vw + sub)/a.width
+    lo, hi = -1.0, 1.0    # the body's shift from its initial place
+    for i in range(100):
+        mid = 0.5*(lo + hi)
+        if polygonBelow([(x, yy + mid) for x, yy in pts], level) > sub: lo = mid
+        else: hi = mid
+    cy = sum(yy for x, yy in pts)/len(pts)   # the centre of a regular polygon or box
+    yEq = cy + lo
+    ym = y[late].mean()
+    off = (ym - yEq)/a.dx
+    check(a.name + ".draft", abs(off) < a.cells,
+          "mean centre %.6f m over t >= %g s (range %.3g cells), Archimedes' equilibrium %.6f m (water level %.6f m):"
+          " %+.3f cells (limit %g)" % (ym, a.settle, (y[late].max() - y[late].min())/a.dx, yEq, level, off, a.cells))
+
+
 def main():
     ap = argparse.ArgumentParser()
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -377,12 +447,18 @@ def main():
     for k in ("rho", "dx", "bedArea", "water", "tol"): p.add_argument("--" + k, type=float, required=True)
     p.add_argument("--particles", type=int, required=True)
     p.add_argument("--viscousAgainstMotion", action="store_true")
+    p = sub.add_parser("archimedes")
+    for k in ("name", "case", "body"): p.add_argument(k)
+    for k in ("width", "dx", "settle"): p.add_argument("--" + k, type=float, required=True)
+    p.add_argument("--ppc", type=int, default=4); p.add_argument("--rho", type=float, default=1000.0)
+    p.add_argument("--fixed", action="store_true"); p.add_argument("--level", type=float, default=0.4)
+    p.add_argument("--tol", type=float, default=0.005); p.add_argument("--cells", type=float, default=0.1)
     p = sub.add_parser("refused"); p.add_argument("name"); p.add_argument("case")
     p.add_argument("phrases", nargs="+")
     a = ap.parse_args()
     {"floating": floating, "heave": heave, "pitch": pitch, "sinking": sinking, "stable": stable,
      "friction": friction, "held": held, "moment": moment, "moment3D": moment3D, "spin3D": spin3D,
-     "momentum": momentum, "refused": refused}[a.cmd](a)
+     "momentum": momentum, "refused": refused, "archimedes": archimedes}[a.cmd](a)
     sys.exit(1 if nFail else 0)
 
 

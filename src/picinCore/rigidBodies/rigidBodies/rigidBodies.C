@@ -261,24 +261,25 @@ void Foam::rigidBodies::bodyCellFractions
     const uniformGrid& grid = picin_.grid();
     const solidGeometry& solids = picin_.solids();
     const solidShape& shape = bodies_[bi].shape();
-    const labelVector& n = grid.n();
-    const auto visitCell = [&](const labelVector& c, const direction d)
+    const scalarField& fluid = solids.cellFraction();
+    labelVector lo, hi;
+    if (!solids.cellRange(shape.bounds(), lo, hi)) return;
+    labelVector c;
+    for (c.z() = lo.z(); c.z() <= hi.z(); ++c.z())
     {
-        if (c[d] < 0 || c[d] >= n[d]) return;
-        const label ci = grid.index(c);
-        if (grid.cellLabel(ci) < 0 || !liquid[ci] || phi.found(ci)) return;
-        phi.insert(ci, shape.solidFraction(solids.cellBox(c)));
-    };
-    for (direction d = 0; d < 3; ++d)
-    {
-        if (!grid.solved(d) || picin_.g()[d] == 0) continue;
-        forEachBodyFace(bi, d, [&](const labelVector& c, const label)
+        for (c.y() = lo.y(); c.y() <= hi.y(); ++c.y())
         {
-            labelVector below(c);
-            below[d] -= 1;
-            visitCell(below, d);
-            visitCell(c, d);
-        });
+            for (c.x() = lo.x(); c.x() <= hi.x(); ++c.x())
+            {
+                const label ci = grid.index(c);
+                if (grid.cellLabel(ci) < 0 || !liquid[ci] || fluid[ci] >= 1)
+                {
+                    continue;
+                }
+                const scalar f = shape.solidFraction(solids.cellBox(c));
+                if (f > 0) phi.insert(ci, f);
+            }
+        }
     }
 }
 
@@ -323,9 +324,6 @@ void Foam::rigidBodies::buildJ
         // minus solid fraction) of a cell
         const scalar dFc = area*rho*picin_.g()[d]*h;
 
-        // The cells whose solid share has entered Fc along d
-        labelHashSet charged;
-
         // The cell on one side of the face: its J and sub-cell force
         // (times the lever for rotation, the same at the cell's centre
         // and at its two faces along d)
@@ -342,15 +340,7 @@ void Foam::rigidBodies::buildJ
             if (grid.cellLabel(ci) < 0 || !liquid[ci]) return;
             cells.append(ci);
             vals.append(sign*rh*closed*lever);
-            if (dFc == 0) return;
-            // The pressure of the cell's centre acts on the closed part
-            // of its faces; the body's surface within the cell sees it
-            // changed by rho g.(x - x_c): by the divergence theorem over
-            // the body's part of the cell, rho g_d h area ((c_lo +
-            // c_hi)/2 - phi), c the closed fractions of its two faces
-            // along d and phi the body's solid fraction
             Fc_[j] += 0.5*dFc*closed*lever;
-            if (charged.insert(ci)) Fc_[j] -= dFc*phi[ci]*lever;
         };
 
         forEachBodyFace(bi, d, [&](const labelVector& c, const label fi)
@@ -367,6 +357,27 @@ void Foam::rigidBodies::buildJ
             add(below, closed, 1, lever);   // the body above the face
             add(c, closed, -1, lever);      // the body below it
         });
+
+        // The pressure of a cell's centre acts on the closed part of its
+        // faces; the body's surface within the cell sees it changed by
+        // rho g.(x - x_c): by the divergence theorem over the body's part
+        // of the cell, rho g_d h area ((c_lo + c_hi)/2 - phi), c the
+        // closed fractions of its two faces along d (above) and phi the
+        // body's solid fraction
+        if (dFc == 0) continue;
+        forAllConstIters(phi, iter)
+        {
+            const scalar lever =
+                turn
+              ? rotationLever
+                (
+                    axis,
+                    d,
+                    solids.cellBox(grid.ijk(iter.key())).centre() - c0
+                )
+              : 1;
+            Fc_[j] -= dFc*iter.val()*lever;
+        }
     }
 }
 

@@ -235,8 +235,8 @@ class rigidBodies
         ) const;
 
         //- The solid fraction of body bi alone (not of the other solids
-        //  sharing a cell) in the liquid cells next to the faces it closes
-        //  along gravity's directions, by structured cell index
+        //  sharing a cell) in the liquid cells it cuts, by structured cell
+        //  index
         void bodyCellFractions
         (
             const label bi,

@@ -26,8 +26,9 @@ import numpy as np
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "..", "..", "validation", "scripts"))
 from foamCase import FoamCase, read_foam_file  # noqa: E402
+sys.path.insert(0, os.path.join(here, ".."))
+from testCheck import check, failed  # noqa: E402
 
-nFail = 0
 
 # Off the lattice: farther than this fraction of a sub-cell from its point
 # (round-off of the written positions is 1e-8 of a cell)
@@ -36,13 +37,6 @@ latticeTol = 1e-3
 # Most particles are jittered: those next to the surface, the walls and the
 # solids stay on the lattice, a few percent of the tank's
 minJittered = 0.5
-
-
-def check(name, ok, detail):
-    global nFail
-    print("%s: %s %s" % ("PASS" if ok else "FAIL", name, detail))
-    if not ok:
-        nFail += 1
 
 
 def vectors(path):
@@ -129,7 +123,7 @@ def main():
     rest(a, case, c)
     volume(a, log)
     jittered(a, case, times[-1][1])
-    return 1 if nFail else 0
+    return 1 if failed() else 0
 
 
 if __name__ == "__main__":

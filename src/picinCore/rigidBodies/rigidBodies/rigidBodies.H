@@ -12,132 +12,32 @@ Class
 Description
     Two-way coupled rigid bodies of constant/bodies: the fluid moves the
     bodies and the bodies move the fluid within the same pressure solve.
-
-    Choice of method. The projection of picinFoam solves the pressure in
-    the liquid cells only, with p = 0 at the free surface by the ghost
-    fluid method, and sees solids through the open fractions A_f of the
-    faces and the solid's velocity on their closed part (Batty, Bertails
-    & Bridson 2007). The fictitious-domain / distributed Lagrange
-    multiplier method (Patankar et al. 2000; Sharma & Patankar 2005)
-    would solve over the body's cells as well, with the body's density
-    there, and then project the body's velocities onto a rigid motion: it
-    needs the body's cells inside the pressure domain, which the ghost
-    fluid surface does not give for the dry part of a surface-piercing
-    body (its cells are neither liquid nor air), and it replaces the cut
-    fractions that already carry the body's boundary. The coupling here
-    is therefore Batty et al.'s (2007) monolithic one on the same cut
-    cells: the body's velocity V enters the divergence of the cells next
-    to it through the closed parts of their faces, (J^T V)_i, and the
-    pressure enters the body's momentum as the force Vol J p, so that
-    pressure and body velocity are solved together,
+    The body's velocity V enters the divergence of the cut cells next to
+    it through the closed parts of their faces, (J^T V)_i, and the pressure
+    enters the body's momentum as Vol J p (Batty, Bertails & Bridson 2007):
         (L + rho Vol J^T M^-1 J) p = -(rho/dt) div(u*, V*) - rho J^T M^-1 Fc,
         V = V* + (dt/M)(Vol J p + Fc),
-    with L the liquid Poisson matrix of pressureProjection, V* the body's
-    velocity after gravity and the external forces, and Fc the hydrostatic
-    sub-cell term below. The added mass is implicit (no iteration between
-    fluid and body), which keeps light bodies (rho_s/rho = 0.1) as stable as
-    heavy ones (10). The matrix is L plus a rank-k update (k free
-    directions over all bodies); it is solved with the Sherman-Morrison-
-    Woodbury identity: L p0 = b and L Y_k = J_k with the solver of p in
-    system/fvSolution, then a k x k system (OpenFOAM's LUsolve), p = p0 -
-    Y w. A step costs k + 1 pressure solves (3 with surge and heave free).
-    The Y_k keep their last values as the initial guess of the next step.
+    with L the liquid Poisson matrix of pressureProjection and Fc the
+    hydrostatic sub-cell force, solved as L plus a rank-k update
+    (Sherman-Morrison-Woodbury: k + 1 pressure solves a step). A hook may
+    hold a body at rest up to a limit (static friction) at no further
+    solve. Symplectic Euler in time; contact with the walls and the fixed
+    solids; the viscous reaction on the body. A case without
+    constant/bodies pays nothing.
 
-    A hook holding a body at rest (rigidBodyForce::holdingLimit: static
-    friction) adds an unknown force R along its direction n. R enters as
-    Fc does, so it needs no further pressure solve: it moves the free
-    directions by dt/(rho Vol) S^-1 r R (S the k x k Woodbury matrix, r the
-    components of n over the body's free directions) and the pressure by
-    -(R/Vol) Y S^-1 r. R is the force that makes the body's velocity along
-    n zero, capped at the hold's limit; within the limit the body stays at
-    rest whatever the step's fluid force (bodies held at once are taken
-    one after the other).
+    The method in full (the choice of coupling, J and Fc, the holding
+    force, time integration, rigid-body algebra, the fluid at the body,
+    viscosity): doc/bodiesMethod.md. The entries of a body: rigidBody.H
+    and doc/bodies.md.
 
-    J_k of cell i: the closed fraction (1 - A_f) of each face of direction k
-    that the body closes, times 1/h_k, positive on the cell below the face
-    (the body above), negative on the cell above. The pressure acts at the
-    cell centre, half a cell from the body surface: the buoyancy of a
-    floating box would jump by rho g h per cell as its bottom crosses a
-    face, and the box would settle up to half a cell from its draft. Fc
-    adds, per closed face, the hydrostatic pressure difference between the
-    cell centre and the body surface in that cell (at the solid fraction
-    of the cell over the closed fraction of the face), rho g_k (1/2 -
-    phi/(1 - A_f)) h_k times the closed area: it depends on the geometry,
-    not on p, so the matrix stays symmetric positive definite.
+    Output: the state with every write time in <time>/uniform/bodies,
+    read back on restart; postProcessing/<body>/<startTime>/body.dat every
+    step (columns: doc/bodies.md).
 
-    Time integration: symplectic Euler, the same as the particles: the
-    velocity is kicked over the solver's centred kick step (the mean of
-    the last and current steps), then the body drifts over the step with
-    the new velocity (endStep), so the geometry of a step is that of its
-    start. A body reaching the walls of the grid's box stops there
-    (rigidBody::advance); one reaching a fixed solid of constant/solids
-    (or a hole of the mesh) stops along the directions whose motion would
-    take it in (each free direction tried on its own, the contact found by
-    bisection to contactBisections halvings of the step's motion), so a
-    body on a flat solid bed stops falling and still slides.
-
-    Rigid-body algebra: 2D surge, heave and pitch about the centre of
-    mass, 3D six degrees of freedom (surge, sway, heave, roll, pitch, yaw:
-    see rigidBody.H), each free or held, with OpenFOAM's vector, tensor and
-    scalarSquareMatrix (no Eigen needed: at the centre of mass translation
-    and rotation do not couple, so the mass matrix is the mass on the
-    translations and the inertia tensor's free block on the rotations, at
-    most 3 x 3 per body). For the rotation about axis a, J carries the
-    rotation's velocity at each closed face's centre, e_a ^ r with r from
-    the centre of mass, so the pressure enters the moment as Vol J p (the
-    same J in the divergence and the moment keeps the system symmetric);
-    the shape turns by the step's rotation (solidShape::setRotation in 2D,
-    setOrientation in 3D).
-
-    The fluid in and at the body: the faces the body closes carry its
-    velocity (solidGeometry::resetVelocity) in the projection and in
-    faceVelocity::constrain(); the faces it cuts keep the water's velocity
-    (the projection's flux is A u + (1 - A) U_body); the particles are kept
-    out by the solidGeometry, losing their velocity into the body relative
-    to it (rigidBody::kick gives it to the body).
-
-    A case without constant/bodies pays nothing: picinSolver creates this
-    object only when the file exists.
-
-    constant/bodies: one dictionary per body, see rigidBody.H:
-    \verbatim
-        box
-        {
-            shape   { type box; min (0.4 0 0.25); max (0.6 0.01 0.35); }
-            density 500;
-            degreesOfFreedom (heave);
-        }
-    \endverbatim
-
-    Bad input is refused before the first step, naming the file and entry:
-    zero or negative mass or density, an unknown degree of freedom, a body
-    overlapping a wall, a fixed solid or another body.
-
-    Viscosity: the faces a body closes carry its velocity, and the viscous
-    term (viscousDiffusion) sees them as it sees any face: the liquid next
-    to the body takes the body's velocity one face away (no slip, as seed
-    eq. 5, to first order in the distance to the surface). The body feels
-    the reaction, the viscous force (viscousForce), in the same step as the
-    external forces: the force of the step's start, the liquid's own
-    reaction, and where the drag would change the body's velocity by more
-    than half of itself in a step, with the body's velocity implicit in it
-    (a light box in a liquid of nu = 1 m^2/s, where the explicit force
-    swung it to 4.9 m/s). Without the force a light box rising through a
-    liquid of nu = 0.001 m^2/s (applications/test/bodies, momentum.viscous)
-    left 0.029 of its net weight's impulse unbalanced between box and
-    liquid, with it 0.002.
-
-    Output: the state (displacement, velocity, angle or orientation,
-    angular velocity, centre of mass, fluid force and moment)
-    with every write time in <time>/uniform/bodies (every digit:
-    uniformState), read back on restart;
-    postProcessing/<body>/<startTime>/body.dat every step: time, centre of
-    mass, angle, velocity, fluid (pressure) force, external force, angular
-    velocity, fluid moment, external moment, viscous force, viscous
-    moment (the scalar angle, angular velocity and moments about the pitch
-    axis: 2D the body's pitch), then the angular velocity, the fluid,
-    external and viscous moments as world vectors and the rotation vector
-    of the orientation (degrees).
+See also
+    Foam::rigidBody
+    Foam::rigidBodyForce
+    Foam::pressureProjection
 
 SourceFiles
     rigidBodies.C

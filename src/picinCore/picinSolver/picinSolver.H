@@ -14,104 +14,42 @@ Description
     2015; Chen et al. 2016, section 2) on a uniform fvMesh, one step per
     named function:
 
-      setDeltaT()          dt from maxCo and maxDeltaT (system/controlDict)
-                           such that the particles stay within maxCo over
-                           the step under gravity
+      setDeltaT()          dt from maxCo and maxDeltaT (timeStepControl)
       updateSolids()       models move solids / paddles, the solids cut the
                            grid (before the step)
       particleToGrid()     particle velocities onto the MAC faces, extrapolate
       reconstructSurface() particle volume fraction and level set
       applyForces()        gravity (constant/g), viscosity (nu)
       project()            pressure Poisson equation with ghost-fluid p = 0;
-                           with rigid bodies (constant/bodies) the coupled
-                           projection of rigidBodies
+                           with rigid bodies the coupled projection
       gridToParticle()     FLIP/PIC blend or APIC; a step whose particle
                            Courant number went over maxCo is taken again
-                           with the step that reaches maxCo (from
-                           updateSolids() on), so the Courant number of
-                           every step taken is at most maxCo
+                           shorter (from updateSolids() on)
       advectParticles()    RK2/RK3 in the divergence-free field
       correctParticleDensity()  displace particles towards uniform density
       reseedParticles()    models act on the moved particles; particles
                            on an open patch leave; optional reseeding
-                           (particles per cell within bounds)
-      write()              U, p, p_rgh, alpha.water and the cloud (and the
-                           cells' fluidFraction when there are solids)
+      write()              U, p, p_rgh, alpha.water and the cloud
 
-    U is the liquid's velocity: zero in cells without liquid
-    (alpha.water = 0). The face velocities extrapolated into the air for
-    the transfer and the advection are working values and not written.
+    U is the liquid's velocity, zero in cells without liquid; p is the
+    pressure relative to the free surface; p_rgh is interFoam's, with the
+    air's density of an interFoam-style transportProperties and
+    constant/hRef. The start time gets U, p and p_rgh where it lacks them,
+    the run itself unchanged. It is the IOdictionary
+    constant/picinProperties, registered with the mesh: function objects
+    find it with mesh.lookupObject<picinSolver>("picinProperties").
 
-    The start time directory gets U, p and p_rgh as interFoam's has them,
-    each one only where it is missing (alpha.water and whatever the user
-    wrote are left alone): U from the particles' initial velocities
-    (transferred to the grid, zero without liquid), p the pressure of a
-    first step (gravity over the controlDict deltaT, projected; the
-    hydrostatic pressure for water at rest), p_rgh from that p. The state
-    of the run is left as it was: the first step is the same as without.
+    The entries of constant/picinProperties, with their defaults:
+    doc/picinProperties.md; the output fields, the log and the restart:
+    doc/running.md.
 
-    The patches are walls (slip, noSlip, moving) or open as the start
-    time's U (and p_rgh or p) give them (boundaryConditions.H, owned by
-    the solidGeometry); U, p and p_rgh are written with patch types that
-    give the same kinds back on restart. Particles that reach an open
-    patch leave at the end of the step (reseedParticles(), after the
-    models); the step's log line counts them and adds their volume to the
-    level-set volume's balance, and the cost report at the end closes the
-    particle count.
-
-    p is the pressure relative to the free surface (p = 0 there). p_rgh is
-    interFoam's: p_rgh = p - rho gh, gh = (g & C) - ghRef,
-    ghRef = -mag(g) hRef, with the mixture density
-    rho = alpha rho_liquid + (1 - alpha) rho_air of the written alpha. The
-    air's density is that of the other phase of an interFoam-style
-    transportProperties (phases (water air); air { rho ...; }), zero
-    without one; hRef is read from constant/hRef when present (a
-    uniformDimensionedScalarField, as interFoam's), else 0. With rho_air 0
-    p_rgh is zero in the air, and with hRef at the still water level zero
-    in water at rest.
-
-    It is the IOdictionary constant/picinProperties, registered with the
-    mesh, so function objects find it with
-    mesh.lookupObject<picinSolver>("picinProperties").
-
-    constant/picinProperties (all entries optional; an entry that nothing
-    reads is warned about, with the nearest known entry):
-    \verbatim
-        transfer            FLIP;       // FLIP or APIC
-        FLIPCoeffs          { ratio 0.97; }
-        advection           RK2;        // RK2 or RK3
-        advectionCo         1;          // cells per advection sub-step at
-                                        // most (0: one step per time step)
-        particlesPerCell    4;          // 4 in 2D, 8 in 3D by default
-                                        // (at least 8 in 3D)
-        jitter              0.5;
-        seed                1234;       // random seed of the jitter
-        reseed              false;      // refill/thin particles per cell
-        minParticlesPerCell 2;
-        maxParticlesPerCell 16;
-        extrapolationLayers 4;
-        densityCorrection   0.05;       // relaxation factor in [0, 1], 0: off;
-                                        // per step up to a Courant number
-                                        // of 0.5, per half cell of motion
-                                        // beyond
-        densityCarryVelocity true;      // displaced particles take the
-                                        // flow's velocity change with them
-        writeParticleFraction false;    // write the unclipped particle
-                                        // volume fraction particleFraction
-        thetaMin            0.01;       // smallest ghost-fluid fraction
-        invertKernel        true;       // level set from the kernel's
-                                        // plane response
-        centredKick         true;       // forces over the mean of two steps
-        phase               water;      // seeds from 0/alpha.water
-        cloudName           particles;
-    \endverbatim
-
-    constant/transportProperties: nu and rho, or the water subdictionary of
-    an interFoam case (water { nu ...; rho ...; }; the other phase's rho is
-    the air's, for p_rgh only). constant/g: gravity. constant/hRef
-    (optional): the reference height of p_rgh. constant/solids (optional):
-    fixed structures, see solidGeometry.H. constant/bodies (optional):
-    two-way coupled rigid bodies, see rigidBodies.H.
+See also
+    Foam::timeStepControl
+    Foam::picinParticles
+    Foam::freeSurface
+    Foam::pressureProjection
+    Foam::rigidBodies
+    Foam::solidGeometry
 
 SourceFiles
     picinSolver.C

@@ -22,15 +22,12 @@ namespace Foam
     //- Courant number up to which densityCorrection is the fraction
     //  relaxed per step. Beyond it, with m = Co/densityRelaxCo, the
     //  fraction is 1 - (1 - densityCorrection)^(m^2) and a particle may be
-    //  displaced by densityShift*m cells (at most maxDensityShift). The
-    //  default 0.05 was chosen at maxCo 0.5 (Martin & Moyce volume drift,
-    //  flume wave damping), which this leaves as it is. Particles that
-    //  converge on a wall within one long step are compressed more than
-    //  in m short ones: tutorials/damBreak to 1 s at maxCo 5 lost at most
-    //  8.5% of its level-set volume relaxed per step, 3.2% per half cell of
-    //  motion (exponent m, the quarter-cell shift), 2.5% with the shift
-    //  of m/4 cells, 2.1% with the exponent m^2, 0.83% with both
-    //  (maxCo 2: 1.71% before, 0.90%; 2026-12-15)
+    //  displaced by densityShift*m cells (at most maxDensityShift): the
+    //  particles that converge on a wall within one long step are
+    //  compressed more than in m short ones, so long steps relax more and
+    //  displace further (the level-set volume at large maxCo: REPORT.md,
+    //  Method choices). The default 0.05 was chosen at maxCo 0.5, which
+    //  this leaves as it is
     static const scalar densityRelaxCo = 0.5;
 
     //- Displacement of the density correction per step, in cells, per

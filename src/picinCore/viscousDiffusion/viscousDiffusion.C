@@ -24,12 +24,10 @@ Foam::viscousDiffusion::schemeNames
 namespace Foam
 {
     //- Explicit sub-steps up to which the automatic choice stays explicit:
-    //  the 3D shear decay of applications/test/viscosity (nu = 1 m2/s,
-    //  0.025 m cells, 0.002 s steps) costs the same with 39 explicit
-    //  sub-steps as with one implicit solve per component (18.9% of the
-    //  step each, 2026-12-15); the solve grows as the square root of the
-    //  sub-steps, the sub-steps linearly, and the sub-stepped scheme is the
-    //  more accurate in time (0.4% against 0.8% of the amplitude in 2D)
+    //  about where the sub-steps cost as much as one implicit solve per
+    //  component (applications/test/viscosity's 3D shear decay); the solve
+    //  grows as the square root of the sub-steps, the sub-steps linearly,
+    //  and the sub-stepped scheme is the more accurate in time
     static const label maxAutoSubSteps = 32;
 
     //- Tolerance of the implicit solve without an fvSolution entry for U:

@@ -629,10 +629,7 @@ void Foam::rigidBodies::endStep(picinSolver&)
 
         // The momentum the body gave the particles it pushed out
         // (solidGeometry::keepOut) is taken from the body, so that the
-        // push conserves momentum. In ./Alltest bodies' momentum balance
-        // (2026-12-15) the residual fell from 0.022 to 0.016 of the net
-        // weight impulse at rho_s/rho = 10, and from 0.472 to 0.469 at 0.1:
-        // the light body's residual has another cause
+        // push conserves momentum (./Alltest bodies, momentum balance)
         vector dU, dMoment;
         picin_.solids().pushed(b.shape(), dU, dMoment);
         const vector P(mp*dU);

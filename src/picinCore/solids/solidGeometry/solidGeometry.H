@@ -314,13 +314,9 @@ public:
             //  cell, it keeps the particles that fall outside the solid,
             //  up to N in the fraction f of its volume, which the density
             //  correction then pushes apart. The particles kept stay on
-            //  the seeding's lattice: putting round(f N) anew on a finer
-            //  lattice of the fluid part in every cut cell seeded full
-            //  (2026-12-15) calmed the water at rest against a steep
-            //  beach through the water line (0.89e-3 sqrt(g h) against
-            //  1.7e-3) but stirred it over a submerged bar (1.5e-4
-            //  against 1.4e-6), lengthened a pitching box's period by 2%
-            //  and unbalanced 0.38 of a light box's momentum (0.005)
+            //  the seeding's lattice: seeding the fluid part anew on a
+            //  finer lattice calmed a steep beach but stirred still water
+            //  over a submerged bar and unbalanced the bodies' momentum
             //  (applications/test/solids, bodies). Returns the number
             //  removed
             label thinCutCells(picinParticles& particles) const;

@@ -37,27 +37,37 @@ struct timeStateAccess
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::label Foam::timeStepControl::writeIndex(const scalar t) const
+Foam::scalar Foam::timeStepControl::writeInterval
+(
+    const bool adjustableOnly
+) const
+{
+    const dictionary& dict = runTime_.controlDict();
+    const word control(dict.getOrDefault<word>("writeControl", "timeStep"));
+    const bool onTime =
+        control == "adjustableRunTime"
+     || (!adjustableOnly && control == "runTime");
+    return onTime ? dict.getOrDefault<scalar>("writeInterval", 0) : 0;
+}
+
+
+Foam::label Foam::timeStepControl::writeIndex
+(
+    const scalar t,
+    const scalar interval
+) const
 {
     // Write intervals since the start of the run; 1e-6 of an interval
     // takes a time that round-off left just short of a write time as that
     // write time
-    const scalar interval =
-        runTime_.controlDict().getOrDefault<scalar>("writeInterval", 0);
-    if (interval <= 0)
-    {
-        return 0;
-    }
     return label((t - runTime_.startTime().value())/interval + 1e-6);
 }
 
 
 Foam::scalar Foam::timeStepControl::nextWriteTime() const
 {
-    const dictionary& dict = runTime_.controlDict();
-    const word control(dict.getOrDefault<word>("writeControl", "timeStep"));
-    const scalar interval = dict.getOrDefault<scalar>("writeInterval", 0);
-    if (control != "adjustableRunTime" || interval <= 0)
+    const scalar interval = writeInterval(true);
+    if (interval <= 0)
     {
         return GREAT;
     }
@@ -66,7 +76,7 @@ Foam::scalar Foam::timeStepControl::nextWriteTime() const
     // time on the write grid (a restart from a written time) counts them
     // from time zero: the restarted run then takes the same steps to the
     // last bit as the run it continues
-    const label k = writeIndex(runTime_.value());
+    const label k = writeIndex(runTime_.value(), interval);
     const scalar t0 = runTime_.startTime().value();
     const scalar k0 = std::round(t0/interval);
     return
@@ -179,18 +189,12 @@ void Foam::timeStepControl::shortenStep(const scalar dt)
     runTime_.setDeltaT(dt, false);
 
     // The write flag of Time::operator++ for run-time write controls
-    const dictionary& dict = runTime_.controlDict();
-    const word control(dict.getOrDefault<word>("writeControl", "timeStep"));
-    const scalar interval = dict.getOrDefault<scalar>("writeInterval", 0);
-    if
-    (
-        (control == "adjustableRunTime" || control == "runTime")
-     && interval > 0
-    )
+    const scalar interval = writeInterval(false);
+    if (interval > 0)
     {
         // A write when the step still reaches the write time (Time takes
         // one within half a step: the next, short step reaches it)
-        const label k = writeIndex(runTime_.value());
+        const label k = writeIndex(runTime_.value(), interval);
         const bool write = k > writeIndexStart_;
         runTime_.*timeStateAccess::writeTime() = write;
         runTime_.*timeStateAccess::writeTimeIndex() =

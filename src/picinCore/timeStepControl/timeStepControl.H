@@ -73,8 +73,12 @@ class timeStepControl
 
     // Private Member Functions
 
-        //- Write intervals of a run-time write control completed at t
-        label writeIndex(const scalar t) const;
+        //- The writeInterval of an adjustableRunTime (or, unless
+        //  adjustableOnly, a runTime) writeControl; 0 for the others
+        scalar writeInterval(const bool adjustableOnly) const;
+
+        //- Write intervals of the given length completed at t
+        label writeIndex(const scalar t, const scalar interval) const;
 
         //- The next write time of an adjustableRunTime writeControl
         //  (GREAT for other write controls)
